@@ -23,11 +23,12 @@ Quat attitude_from_angles(double heading, double pitch, double bank) {
 }
 
 Vec3 kinematic_angular_velocity(const Attitude& angles, const AttitudeRates& rates) {
-    const Quat roll = axis_angle(Vec3(1, 0, 0), angles.bank);
-    const Quat pitch = axis_angle(Vec3(0, 1, 0), -angles.pitch);
-    const Vec3 yaw_part = glm::conjugate(pitch * roll) * Vec3(0, 0, rates.heading);
-    const Vec3 pitch_part = glm::conjugate(roll) * Vec3(0, -rates.pitch, 0);
-    return yaw_part + pitch_part + Vec3(rates.bank, 0, 0);
+    // The two rotations written out (Ry(-p)^T z = (sin p, 0, cos p), then
+    // Rx(b)^T): one sine and cosine of each angle, where the quaternion
+    // products took two half-angle pairs and two rotations each step.
+    const fast::SinCos b = fast::sincos(angles.bank), p = fast::sincos(angles.pitch);
+    const double h = rates.heading, hc = h * p.cos;
+    return Vec3(rates.bank + h * p.sin, hc * b.sin - rates.pitch * b.cos, hc * b.cos + rates.pitch * b.sin);
 }
 
 void turn_reference(BodyState& body, const Controls& controls, double dt) {

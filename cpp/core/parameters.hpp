@@ -59,7 +59,7 @@ struct Parameters {
     double turn_rate_deg, turn_rate_max_deg, turn_exponent;
     double frequency_rate, amplitude_rate, stroke_plane_rate_deg;
     double stroke_plane_min_deg, stroke_plane_max_deg, cruise_stroke_plane_deg, hover_cruise_stroke_plane_deg;
-    double anticipation_time, altitude_band, hold_band, hold_bank_gain;
+    double anticipation_time, altitude_band, hold_band, hold_bank_gain, control_rate;
     double hover_settle_speed, attempt_limit;
     double cruise_run_min, cruise_run_max, cruise_angle_min_deg, cruise_angle_max_deg, cruise_vertical_share;
     double perch_approach_distance, perch_descent_speed, perch_creep_speed, perch_grip_radius, hanging_stroke_plane_min_deg;

@@ -22,24 +22,6 @@ constexpr double kStrokePlaneSpeedSlope = 0.04 / kDegree;
 
 double horizontal_length(const Vec3& v) { return std::sqrt(v.x * v.x + v.y * v.y); }
 
-// The beat meter: at each new beat (the forewing phase wrapping round), the
-// mean velocity and acceleration of the beat just ended. Idempotent within
-// an instant.
-void measure_beat(BeatMeter& m, const BodyState& body, const WingDrive& drive, double time) {
-    if (drive.beat_phase < m.previous_phase) {  // a beat has ended
-        const double length = time - m.start_time;
-        if (length > 0.0) {
-            m.mean_velocity = (body.position - m.start_position) / length;
-            m.mean_acceleration = (body.velocity - m.start_velocity) / length;
-            m.mean_time = time - 0.5 * length;
-            m.measured = true;
-        }
-        m.start_position = body.position;
-        m.start_velocity = body.velocity;
-        m.start_time = time;
-    }
-    m.previous_phase = drive.beat_phase;
-}
 
 // The laws of one mode at one instant, building its controls.
 struct Steer {
@@ -182,7 +164,13 @@ struct Steer {
         const double lo = stroke_plane_min, hi = model.stroke_plane_max;
         const double sp = now.drive->stroke_plane;
         c.drive.stroke_plane = clamp(tilt, (lo - sp) / dt(), (hi - sp) / dt());
-        if (sp < lo) c.drive.stroke_plane = approach_rate(sp, lo, model.stroke_plane_rate, dt());
+        // Below the bound (a mode that raised it): back up to it at the rate,
+        // or faster forward if the law asks. Not only up to it: a rate to reach
+        // the bound in one decision, held over its steps, can leave the stroke
+        // plane a rounding short of it, and the hold would wait there for ever.
+        if (sp < lo)
+            c.drive.stroke_plane =
+                std::max(approach_rate(sp, lo, model.stroke_plane_rate, dt()), std::min(tilt, (hi - sp) / dt()));
 
         // A left error raises the right wing.
         const double bank_goal = clamp(-model.hold_bank_gain * aside, -model.bank_limit, model.bank_limit);
@@ -232,7 +220,10 @@ struct Steer {
     void perched(double pitch_goal) {
         const WingDrive& d = *now.drive;
         c.drive.stroke_plane = approach_rate(d.stroke_plane, kRestStrokePlane, model.stroke_plane_rate, dt());
-        c.drive.amplitude = approach_rate(d.amplitude, 0.0, model.amplitude_rate, dt());
+        // At the full rate down: the amplitude's bound (0 on a perch) stops it
+        // at rest exactly, which a rate to reach 0 in one decision, held over
+        // its steps, would miss by a rounding.
+        c.drive.amplitude = d.amplitude > 0.0 ? -model.amplitude_rate : 0.0;
         c.drive.frequency = 0.0;
         level(pitch_goal);
     }
@@ -267,6 +258,25 @@ struct Steer {
 };
 
 }  // namespace
+
+// The beat meter: at each new beat (the forewing phase wrapping round), the
+// mean velocity and acceleration of the beat just ended. Idempotent within
+// an instant.
+void measure_beat(BeatMeter& m, const BodyState& body, const WingDrive& drive, double time) {
+    if (drive.beat_phase < m.previous_phase) {  // a beat has ended
+        const double length = time - m.start_time;
+        if (length > 0.0) {
+            m.mean_velocity = (body.position - m.start_position) / length;
+            m.mean_acceleration = (body.velocity - m.start_velocity) / length;
+            m.mean_time = time - 0.5 * length;
+            m.measured = true;
+        }
+        m.start_position = body.position;
+        m.start_velocity = body.velocity;
+        m.start_time = time;
+    }
+    m.previous_phase = drive.beat_phase;
+}
 
 HeldPoint held_point(const RoutePlan& plan, const PilotState& pilot, PilotMode mode, const Neighbours& around,
                      const PilotModel* model) {

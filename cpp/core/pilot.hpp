@@ -39,7 +39,9 @@
 // against the point so moved, so that dragonflies sharing a point hold it
 // side by side.
 //
-// Each instant the pilot first takes the mode changes that are due (one
+// The pilot decides at its own rate (control_rate: every few steps, the
+// World's business); its rates are held between decisions. Each decision
+// the pilot first takes the mode changes that are due (one
 // pure function, pilot_transition.cpp), then applies the laws of the mode it
 // is in (pilot.cpp).
 #pragma once
@@ -195,6 +197,11 @@ PilotState pilot_start(const RoutePlan& plan, const BodyState& body, const WingD
 Controls pilot_update(const PilotModel& model, const RoutePlan& plan, const BodyState& body, const WingDrive& drive,
                       const Controls* last, PilotState& pilot, double time, double dt,
                       std::vector<PilotEvent>& events, const Neighbours& around = Neighbours{});
+
+// The beat meter's reading of this instant: at every step, also between the
+// pilot's decisions (control_rate), so that a beat is measured from the step
+// its phase wraps at. Idempotent within an instant (pilot_update reads it too).
+void measure_beat(BeatMeter& meter, const BodyState& body, const WingDrive& drive, double time);
 
 // The beat meter's motion at `time` (after measure_beat at that instant).
 Motion beat_motion(const BeatMeter& meter, const BodyState& body, double time);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <deque>
@@ -29,6 +30,7 @@ struct Dragonfly {
     PilotState pilot;
     Neighbours around;  // what the others do to its pilot, as of the last snapshot
     std::vector<PilotEvent> events;
+    long decision_steps = 1;  // the pilot decides every this many steps (control_rate)
     long left_envelope = -1;  // the step after which its state left the envelope (envelope.hpp), or -1
 };
 
@@ -137,9 +139,17 @@ struct World::Impl {
             }
             if (!d.plan.tracked.empty()) follow_targets(d.plan, tracks, k * dt);
         }
+        // The pilot decides at its control_rate and its rates hold in between
+        // (the body still turns under them each step); the beat meter reads
+        // every step.
+        if (d.state.controls && k % d.decision_steps != 0) {
+            measure_beat(d.pilot.meter, d.state.body, d.state.drive, k * dt);
+            take_controls(d.state, *d.state.controls);
+            return;
+        }
         const Controls* last = d.state.controls ? &*d.state.controls : nullptr;
         const Controls c = pilot_update(*d.pilot_model, d.plan, d.state.body, d.state.drive, last, d.pilot, k * dt,
-                                        dt, d.events, d.around);
+                                        d.decision_steps * dt, d.events, d.around);
         take_controls(d.state, c);
     }
 
@@ -345,6 +355,7 @@ World::World(const Scene& scene, int threads) : impl_(new Impl) {
             if (!w.obstacles.empty()) d.pilot_model->obstacles = &w.obstacles;
             d.state.body.angles = angles_from_attitude(d.state.body.attitude);
             d.pilot = pilot_start(d.plan, d.state.body, d.state.drive, d.events);
+            d.decision_steps = std::max(1L, std::lround(1.0 / (params.control_rate * w.dt)));
             w.avoid_cell = std::max(w.avoid_cell, params.avoid_radius);
             for (const RouteItem& item : s.route) w.perching = w.perching || item.kind == RouteKind::Perch;
         }

@@ -29,6 +29,28 @@ TEST(Body, AnglesRoundTrip) {
             }
 }
 
+// The body-frame angular velocity is 2 q^-1 dq/dt of the attitude the angles
+// make (an independent computation: central differences of the quaternion).
+TEST(Body, KinematicAngularVelocityIsTheAttitudesRate) {
+    const AttitudeRates rates{0.7, -1.3, 2.1};
+    const double dt = 1e-6;
+    for (double h : {-150.0, 0.0, 60.0})
+        for (double p : {-50.0, 0.0, 12.0, 70.0})
+            for (double r : {-40.0, 0.0, 24.0}) {
+                const Attitude a{radians(h), radians(p), radians(r)};
+                auto at = [&](double t) {
+                    return attitude_from_angles(a.heading + rates.heading * t, a.pitch + rates.pitch * t,
+                                                a.bank + rates.bank * t);
+                };
+                const Quat dq = (at(dt) - at(-dt)) * (1.0 / (2.0 * dt));
+                const Quat w = 2.0 * (glm::conjugate(at(0.0)) * dq);
+                const Vec3 omega = kinematic_angular_velocity(a, rates);
+                EXPECT_NEAR(omega.x, w.x, 1e-8);
+                EXPECT_NEAR(omega.y, w.y, 1e-8);
+                EXPECT_NEAR(omega.z, w.z, 1e-8);
+            }
+}
+
 TEST(Body, SceneAngleConventions) {
     // heading 90 faces +y; pitch raises the head; bank lowers the right wing (-y).
     EXPECT_NEAR(body_x(attitude_from_angles(radians(90), 0, 0)).y, 1.0, 1e-15);

@@ -10,28 +10,35 @@ from dragonfly_core import scene as _scene  # noqa: E402
 _PARSE = _scene._core.parse_scene
 
 
-def _with_attitude_model(model):
-    """parse_scene with every dragonfly that does not choose an attitude
-    model itself flying `model`."""
+def _with_params(extra, parse_next):
+    """parse_scene with every dragonfly taking the parameters `extra` that it
+    does not set itself."""
 
     def parse(value):
         if isinstance(value, dict) and isinstance(value.get("dragonflies"), list):
             value = dict(value)
             value["dragonflies"] = [
-                {**d, "params": {"attitude_model": model, **d.get("params", {})}}
+                {**d, "params": {**extra, **d.get("params", {})}}
                 if isinstance(d, dict) and isinstance(d.get("params", {}), dict) else d
                 for d in value["dragonflies"]
             ]
-        return _PARSE(value)
+        return parse_next(value)
 
     return parse
 
 
 # DRAGONFLY_TEST_ATTITUDE_MODEL=dynamic runs every scene of every test with
-# that attitude model (each dragonfly that does not choose one itself).
+# that attitude model, DRAGONFLY_TEST_CONTROL_RATE=500 with the pilots
+# deciding at that rate (Hz; 1e9: every step), each dragonfly that does not
+# choose its own.
 _ATTITUDE_MODEL = os.environ.get("DRAGONFLY_TEST_ATTITUDE_MODEL")
+_CONTROL_RATE = os.environ.get("DRAGONFLY_TEST_CONTROL_RATE")
+_BASE = _PARSE
+if _CONTROL_RATE:
+    _BASE = _with_params({"control_rate": float(_CONTROL_RATE)}, _BASE)
 if _ATTITUDE_MODEL:
-    _scene._core.parse_scene = _with_attitude_model(_ATTITUDE_MODEL)
+    _BASE = _with_params({"attitude_model": _ATTITUDE_MODEL}, _BASE)
+_scene._core.parse_scene = _BASE
 
 
 # The steering and behaviour tests that do not pass yet with the dynamic
@@ -43,13 +50,21 @@ if _ATTITUDE_MODEL:
 # rolls back and forth with its sideslip, and can tumble.
 DYNAMIC_KNOWN_FAILURES = {
     "test_course_of_five_points_reached_in_order_within_the_limits":
-        ("dynamic, measured: every point reached in order, but the body pitch reaches 18.8 deg (limit 10 deg; "
-         "13.7 deg already on the straight climb, rocking within the beat about a reference held at the limit) "
-         "and the bank 57.5 deg (limit 24 deg)"),
+        ("dynamic, measured: every point reached in order, but the body pitch reaches 18.0 deg (limit 10 deg; "
+         "rocking within the beat about a reference held at the limit on the climb) and the bank 53.1 deg "
+         "(limit 24 deg)"),
     "test_banking_matters_on_a_fast_turning_course":
-        "dynamic, measured: the banked dragonfly skips point 2 of the fast zigzag (it slips and tumbles in the turns)",
+        ("dynamic, measured: the banked dragonfly reaches the first two points of the fast zigzag, then slips and "
+         "tumbles in the next turn and falls"),
     "test_ten_dragonflies_on_one_shared_route_keep_apart_and_all_finish":
-        "dynamic, measured: two come within 1.6 cm (at least 2 cm asked) and five of the ten skip points",
+        "dynamic, measured: six of the ten skip points (the closest two 5.9 cm apart)",
+    "test_six_dragonflies_on_crossing_routes_finish_or_report_skips":
+        ("dynamic, measured: dragonfly 1 rolls over swerving in the crowd and falls 11 m (with the pilot "
+         "deciding at every step, too: it skipped both points falling, which the test did not look for then)"),
+    "test_a_later_arrival_waits_for_the_perch_then_lands[hanging]":
+        ("dynamic, measured: the body rolls +-50 deg from the start, on its way to the perch; with control_rate "
+         "1000 Hz the first of the three rolls over at 1.8 s and falls (at 2 kHz and above, each step too, it "
+         "happens not to)"),
 }
 
 
@@ -60,8 +75,12 @@ def attitude_model(request, monkeypatch):
     model's known failures marked xfail(strict=True)."""
     model = request.param
     name = request.node.originalname
-    if model == "dynamic" and name in DYNAMIC_KNOWN_FAILURES:
-        request.applymarker(pytest.mark.xfail(strict=True, reason=DYNAMIC_KNOWN_FAILURES[name]))
+    # A key names the test, or the test with one of its other parameters.
+    spec = getattr(request.node, "callspec", None)
+    others = [v for k, v in spec.params.items() if k != "attitude_model"] if spec else []
+    known = [key for key in [name] + [f"{name}[{v}]" for v in others] if key in DYNAMIC_KNOWN_FAILURES]
+    if model == "dynamic" and known:
+        request.applymarker(pytest.mark.xfail(strict=True, reason=DYNAMIC_KNOWN_FAILURES[known[0]]))
     if not _ATTITUDE_MODEL:
-        monkeypatch.setattr(_scene._core, "parse_scene", _with_attitude_model(model))
+        monkeypatch.setattr(_scene._core, "parse_scene", _with_params({"attitude_model": model}, _BASE))
     return model

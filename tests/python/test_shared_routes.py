@@ -34,7 +34,7 @@ def test_ten_dragonflies_on_one_shared_route_keep_apart_and_all_finish():
         hover = d["route"][2]["hover"]
         assert hover["end"] - hover["start"] == pytest.approx(2.0, abs=2e-3)
         finished.append(d["route"][-1]["reached"])
-    # measured: 9.4 cm apart at the closest, the last one done at 14.2 s
+    # measured: 6.0 cm apart at the closest, the last one done at 16.7 s
     assert max(finished) < 20.0, f"the last one finished at {max(finished):.1f} s"
     print(f"smallest separation {100 * closest:.1f} cm, all done at {max(finished):.1f} s")
 

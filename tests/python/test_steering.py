@@ -232,6 +232,11 @@ def test_six_dragonflies_on_crossing_routes_finish_or_report_skips():
     p = r["position"]
     closest = min(np.linalg.norm(p[i] - p[j], axis=1).min() for i in range(6) for j in range(i + 1, 6))
     assert closest > 0.05, closest
+    # The routes are level (at 1 to 1.25 m): swerving round each other, the
+    # lowest sinks 12 cm (measured), none falls.
+    heights = np.array([d["route"][-1]["position"][2] for d in r.report["dragonflies"]])
+    sunk = heights - p[:, :, 2].min(axis=1)
+    assert sunk.max() < 0.15, sunk
     for d in r.report["dragonflies"]:
         for item in d["route"]:
             assert (item["reached"] is not None) != item["skipped"], (d["name"], item)
