@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "batch_forces.hpp"
+#include "envelope.hpp"
 #include "lane_math.hpp"
 
 #include <cstdlib>
@@ -97,6 +98,7 @@ void unpack_lane_state(const LaneStates& s, int lane, DragonflyState& state) {
     for (int k = 0; k < 3; ++k) {
         b.position[k] = s.position[k][lane];
         b.velocity[k] = s.velocity[k][lane];
+        b.angular_velocity[k] = s.angular_velocity[k][lane];
     }
     b.attitude = Quat(s.attitude[0][lane], s.attitude[1][lane], s.attitude[2][lane], s.attitude[3][lane]);
     b.angles = {s.angles[0][lane], s.angles[1][lane], s.angles[2][lane]};
@@ -108,6 +110,24 @@ void unpack_lane_state(const LaneStates& s, int lane, DragonflyState& state) {
     d.stroke_plane = s.stroke_plane[lane];
     d.gait = s.gait[lane];
     for (int w = 0; w < kWingCount; ++w) state.filtered_thrust[w] = s.filtered_thrust[w][lane];
+}
+
+Vec3 lane_position(const LaneStates& s, int lane) {
+    return Vec3(s.position[0][lane], s.position[1][lane], s.position[2][lane]);
+}
+
+Vec3 lane_velocity(const LaneStates& s, int lane) {
+    return Vec3(s.velocity[0][lane], s.velocity[1][lane], s.velocity[2][lane]);
+}
+
+bool lane_inside_envelope(const LaneStates& s, int lane) {
+    // inside_envelope()'s sums, in its order (the same verdict, NaN and all).
+    const Vec3 v = lane_velocity(s, lane), p = lane_position(s, lane);
+    const double v2 = glm::dot(v, v), r2 = glm::dot(p, p);
+    const double q = s.attitude[0][lane] + s.attitude[1][lane] + s.attitude[2][lane] + s.attitude[3][lane];
+    const double w = s.angular_velocity[0][lane] + s.angular_velocity[1][lane] + s.angular_velocity[2][lane];
+    const double drive = s.frequency[lane] + s.amplitude[lane] + s.stroke_plane[lane] + s.beat_phase[lane] + s.gait[lane];
+    return v2 <= kMaxSpeedSquared && r2 <= kMaxRange * kMaxRange && std::isfinite(q + w + drive);
 }
 
 void unpack_lane(const LaneForces& f, int lane, const DragonflyState& state, ForceEvaluation& out) {

@@ -10,10 +10,10 @@
 // both gaits and their blend, any force fit per lane, the wind at each
 // wing's P: the gusts summed over the lanes, the local winds lane by lane)
 // and advance() for
-// the kinematic attitude. A world steps the pilots, the observers and the
-// envelope per dragonfly as before; dragonflies in the dynamic attitude take
-// the scalar step (world.cpp). Each lane's result is the scalar step's, bit
-// for bit.
+// the kinematic attitude. A world steps the pilots and the observers per
+// dragonfly, unpacking a lane only when one of them needs it (world.cpp,
+// step_batch); dragonflies in the dynamic attitude take the scalar step.
+// Each lane's result is the scalar step's, bit for bit.
 #pragma once
 
 #include <cstddef>
@@ -119,5 +119,10 @@ void unpack_lane(const LaneForces& lanes, int lane, const DragonflyState& state,
 void pack_lane_forces(LaneForces& lanes, int lane, const ForceEvaluation& forces);
 // advance()'s result into the lane's state.
 void unpack_lane_state(const LaneStates& lanes, int lane, DragonflyState& state);
+// What a world reads of a lane between unpackings: the body's position and
+// velocity, and inside_envelope() (envelope.hpp) of the lane's state.
+Vec3 lane_position(const LaneStates& lanes, int lane);
+Vec3 lane_velocity(const LaneStates& lanes, int lane);
+bool lane_inside_envelope(const LaneStates& lanes, int lane);
 
 }  // namespace dragonfly

@@ -2,7 +2,7 @@
 // body integrates (body.cpp: eq. 14, 15, the attitude at its angular
 // velocity without a pilot), the wake filter follows (wake.hpp), the beat
 // phase advances, and the controls move the drive and turn the attitude
-// angles (turn_kinematic). Every branch of dragonfly.cpp's advance() is a
+// angles (turn_kinematic), the angular velocity following them. Every branch of dragonfly.cpp's advance() is a
 // select on the lane's own flags; the quaternion arithmetic is GLM's
 // (glm/detail/type_quat.inl, ext/quaternion_geometric.inl).
 #pragma once
@@ -134,6 +134,15 @@ void batch_advance(const LaneModels& m, LaneStates& st, const LaneForces& f, dou
             put(&st.angles[0][l], pick(controlled, h1, heading));
             put(&st.angles[1][l], pick(controlled, pt1, pitch));
             put(&st.angles[2][l], pick(controlled, b1, bank));
+            // kinematic_angular_velocity (body.cpp) of the new angles, for the next step.
+            {
+                const SinCosL<T> sb = sin_cos(b1), sp = sin_cos(pt1);
+                const T rh = load<T>(&st.rate_attitude[0][l]), rp = load<T>(&st.rate_attitude[1][l]);
+                const T rb = load<T>(&st.rate_attitude[2][l]);
+                const T hc = rh * sp.cos;
+                const V3<T> turning{rb + rh * sp.sin, hc * sb.sin - rp * sb.cos, hc * sb.cos + rp * sb.sin};
+                put3(&st.angular_velocity[0][l], L, select3(controlled, turning, w));
+            }
             // attitude_from_angles: Rz(heading) Ry(-pitch) Rx(bank).
             const T one(1.0);
             const QuatL<T> turned = product(product(axis_angle(V3<T>{zero, zero, one}, h1),

@@ -317,7 +317,11 @@ void advance(const DragonflyModel& model, DragonflyState& state, const ForceEval
     d.amplitude = clamp(d.amplitude + controls->drive.amplitude * dt, controls->amplitude_min, 1.0);
     d.stroke_plane += controls->drive.stroke_plane * dt;
     d.gait = clamp(d.gait + controls->drive.gait * dt, 0.0, 1.0);
-    if (!dynamic) turn_kinematic(state.body, *controls, dt);
+    if (dynamic) return;
+    turn_kinematic(state.body, *controls, dt);
+    // The angular velocity of the angles turning, for the next step (its
+    // forces, and its pilot's decision, which sets it again if it changes the rates).
+    state.body.angular_velocity = kinematic_angular_velocity(state.body.angles, controls->attitude);
 }
 
 void settle_wake(const DragonflyModel& model, DragonflyState& state, const WindField* wind) {

@@ -150,7 +150,9 @@ void evaluate_forces(const DragonflyModel& model, const DragonflyState& state, F
 // Moves the state on by dt under the evaluated forces: the body integrates
 // (unless tethered or gripping a perch), the wake filter follows, the beat
 // phase advances, and the controls in force move the drive and the
-// kinematic attitude. In the dynamic model the angular momentum integrates
+// kinematic attitude, leaving its angular velocity that of the angles
+// turning at the controls' rates (so that held controls need no
+// take_controls() at the next step). In the dynamic model the angular momentum integrates
 // the moment (dH/dt = M, world frame), the attitude the angular velocity
 // (q <- q exp(omega dt / 2)), the controls' rates move the reference
 // attitude, and the inner loop sets the wings' asymmetries for the next step.

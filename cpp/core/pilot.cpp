@@ -262,20 +262,24 @@ struct Steer {
 // The beat meter: at each new beat (the forewing phase wrapping round), the
 // mean velocity and acceleration of the beat just ended. Idempotent within
 // an instant.
-void measure_beat(BeatMeter& m, const BodyState& body, const WingDrive& drive, double time) {
-    if (drive.beat_phase < m.previous_phase) {  // a beat has ended
+void measure_beat(BeatMeter& m, const Vec3& position, const Vec3& velocity, double beat_phase, double time) {
+    if (beat_phase < m.previous_phase) {  // a beat has ended
         const double length = time - m.start_time;
         if (length > 0.0) {
-            m.mean_velocity = (body.position - m.start_position) / length;
-            m.mean_acceleration = (body.velocity - m.start_velocity) / length;
+            m.mean_velocity = (position - m.start_position) / length;
+            m.mean_acceleration = (velocity - m.start_velocity) / length;
             m.mean_time = time - 0.5 * length;
             m.measured = true;
         }
-        m.start_position = body.position;
-        m.start_velocity = body.velocity;
+        m.start_position = position;
+        m.start_velocity = velocity;
         m.start_time = time;
     }
-    m.previous_phase = drive.beat_phase;
+    m.previous_phase = beat_phase;
+}
+
+void measure_beat(BeatMeter& m, const BodyState& body, const WingDrive& drive, double time) {
+    measure_beat(m, body.position, body.velocity, drive.beat_phase, time);
 }
 
 HeldPoint held_point(const RoutePlan& plan, const PilotState& pilot, PilotMode mode, const Neighbours& around,

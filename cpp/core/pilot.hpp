@@ -202,6 +202,8 @@ Controls pilot_update(const PilotModel& model, const RoutePlan& plan, const Body
 // pilot's decisions (control_rate), so that a beat is measured from the step
 // its phase wraps at. Idempotent within an instant (pilot_update reads it too).
 void measure_beat(BeatMeter& meter, const BodyState& body, const WingDrive& drive, double time);
+// The same from what it reads: the body's position and velocity, the beat phase.
+void measure_beat(BeatMeter& meter, const Vec3& position, const Vec3& velocity, double beat_phase, double time);
 
 // The beat meter's motion at `time` (after measure_beat at that instant).
 Motion beat_motion(const BeatMeter& meter, const BodyState& body, double time);

@@ -62,20 +62,26 @@ Recorder::Snapshot Recorder::take(const DragonflyState& s, const ForceEvaluation
     return out;
 }
 
+bool Recorder::falls_by(const Track& track, double t) const {
+    return track.next_sample < rec_.samples && rec_.time[track.next_sample] <= t + 1e-9 * dt_;
+}
+
+// A sample falls in (t_{step-1}, t_step], or in the next step's interval
+// (which needs this step as its `previous`): most steps at a frame rate well
+// below the step rate have neither, and take nothing.
+bool Recorder::wants(std::size_t i, long step) const {
+    const Track& track = tracks_[i];
+    return falls_by(track, step * dt_) || falls_by(track, (step + 1) * dt_);
+}
+
 void Recorder::observe(std::size_t i, long step, const DragonflyState& state, const ForceEvaluation& forces,
                        FlightMode mode) {
+    if (!wants(i, step)) return;
     Track& track = tracks_[i];
     const double t_now = step * dt_;
-    // A sample falls in (t_{step-1}, t_step], or in the next step's interval
-    // (which needs this step as its `previous`): most steps at a frame rate
-    // well below the step rate have neither, and take nothing.
-    auto falls_by = [&](double t) {
-        return track.next_sample < rec_.samples && rec_.time[track.next_sample] <= t + 1e-9 * dt_;
-    };
-    if (!falls_by(t_now) && !falls_by((step + 1) * dt_)) return;
     const Snapshot now = take(state, forces, mode);
     // Every sample that falls in (t_{step-1}, t_step].
-    while (falls_by(t_now)) {
+    while (falls_by(track, t_now)) {
         const double t_k = rec_.time[track.next_sample];
         double w = step == 0 ? 1.0 : (t_k - (t_now - dt_)) / dt_;
         if (w > 1.0 - 1e-9) w = 1.0;

@@ -50,6 +50,9 @@ public:
     virtual ~StepObserver() = default;
     virtual void observe(std::size_t dragonfly, long step, const DragonflyState& state,
                          const ForceEvaluation& forces, FlightMode mode) = 0;
+    // Whether observe() would use this step of this dragonfly: a world may
+    // skip the steps it would not (a batch then leaves the lane packed).
+    virtual bool wants(std::size_t /*dragonfly*/, long /*step*/) const { return true; }
 };
 
 class Recorder : public StepObserver {
@@ -62,6 +65,7 @@ public:
 
     void observe(std::size_t dragonfly, long step, const DragonflyState& state, const ForceEvaluation& forces,
                  FlightMode mode) override;
+    bool wants(std::size_t dragonfly, long step) const override;
 
     Recording& recording() { return rec_; }
 
@@ -79,6 +83,7 @@ private:
         std::size_t next_sample = 0;
     };
 
+    bool falls_by(const Track& track, double t) const;  // its next sample is at or before t
     static Snapshot take(const DragonflyState& s, const ForceEvaluation& f, FlightMode mode);
     void write(std::size_t dragonfly, std::size_t sample, const Snapshot& a, const Snapshot& b, double w);
     template <typename Real>

@@ -140,11 +140,10 @@ struct World::Impl {
             if (!d.plan.tracked.empty()) follow_targets(d.plan, tracks, k * dt);
         }
         // The pilot decides at its control_rate and its rates hold in between
-        // (the body still turns under them each step); the beat meter reads
-        // every step.
+        // (advance() turns the body under them, its angular velocity
+        // following); the beat meter reads every step.
         if (d.state.controls && k % d.decision_steps != 0) {
             measure_beat(d.pilot.meter, d.state.body, d.state.drive, k * dt);
-            take_controls(d.state, *d.state.controls);
             return;
         }
         const Controls* last = d.state.controls ? &*d.state.controls : nullptr;
@@ -193,32 +192,83 @@ struct World::Impl {
             }
             return;
         }
-        bool active[kBatchLanes] = {};
+        step_batch(u, from, to, decided, observer);
+    }
+
+    // Whether dragonfly i's DragonflyState must be its lane's at step k: its
+    // pilot decides (or takes the block's neighbours), or the observer
+    // looks at it.
+    bool steers(const Dragonfly& d, long k) const {
+        return d.pilot_model && (!d.state.controls || k % d.decision_steps == 0 || k % kStepsPerBlock == 0);
+    }
+
+    // step_unit() of a batch. Its lanes stay packed from step to step: a
+    // lane is unpacked into its dragonfly only when its pilot decides, the
+    // observer looks at it, it leaves the envelope, or the block ends. In
+    // between, the kernels turn it under the held controls, and a completed
+    // beat is counted and read by the beat meter from the lanes.
+    void step_batch(const Unit& u, long from, long to, bool decided, StepObserver* observer) {
+        bool active[kBatchLanes] = {}, fresh[kBatchLanes] = {}, watched[kBatchLanes] = {};
         int flying = u.count;
-        for (int l = 0; l < u.count; ++l) active[l] = true;
+        for (int l = 0; l < u.count; ++l) active[l] = fresh[l] = true;
         LaneStates in;
         LaneForces out;
+        for (int l = 0; l < kBatchLanes; ++l) {
+            const Dragonfly& d = flies[u.index[l < u.count ? l : 0]];
+            pack_lane(in, l, d.state);
+            if (decided) pack_lane_forces(out, l, d.eval);  // World::decide() took this instant's decision
+        }
+        bool computed = false;  // the forces of the last step are in `out` (not only a decision's)
         for (long k = from; k < to && flying > 0; ++k) {
-            if (k > from || !decided) {
-                decide(u, k, observer, active, in, out);
-            } else {  // World::decide() took this instant's decision
-                for (int l = 0; l < kBatchLanes; ++l) {
-                    const Dragonfly& d = flies[u.index[l < u.count ? l : 0]];
-                    pack_lane(in, l, d.state);
-                    pack_lane_forces(out, l, d.eval);
+            computed = k > from || !decided;
+            if (computed) {
+                for (int l = 0; l < u.count; ++l) {
+                    if (!active[l]) continue;
+                    Dragonfly& d = flies[u.index[l]];
+                    const bool decides = steers(d, k);
+                    watched[l] = observer && observer->wants(u.index[l], k);
+                    if ((decides || watched[l]) && !fresh[l]) unpack_lane_state(in, l, d.state);
+                    fresh[l] = fresh[l] || decides || watched[l];
+                    if (decides) {
+                        steer(u.index[l], k);
+                        pack_lane(in, l, d.state);
+                    }
+                }
+                kernels.forces(*u.models, in, out, wind.still() ? nullptr : &wind, k * dt);
+                for (int l = 0; l < u.count; ++l) {
+                    if (!active[l] || !watched[l]) continue;
+                    Dragonfly& d = flies[u.index[l]];
+                    unpack_lane(out, l, d.state, d.eval);
+                    observer->observe(u.index[l], k, d.state, d.eval, mode(u.index[l]));
                 }
             }
             kernels.advance(*u.models, in, out, dt);
             for (int l = 0; l < u.count; ++l) {
                 if (!active[l]) continue;
                 Dragonfly& d = flies[u.index[l]];
-                unpack_lane_state(in, l, d.state);
-                if (!inside_envelope(d.state)) {
+                fresh[l] = false;
+                if (in.wrapped[l] != 0.0) {  // a beat completed: counted, and read by the meter at the next instant
+                    in.wrapped[l] = 0.0;
+                    ++d.state.drive.beats;
+                    if (d.pilot_model)
+                        measure_beat(d.pilot.meter, lane_position(in, l), lane_velocity(in, l), in.beat_phase[l],
+                                     (k + 1) * dt);
+                }
+                if (!lane_inside_envelope(in, l)) {
+                    unpack_lane_state(in, l, d.state);
+                    if (computed) unpack_lane(out, l, d.state, d.eval);
                     d.left_envelope = k;
                     active[l] = false;
                     --flying;
                 }
             }
+        }
+        // The block's end: every dragonfly's state and its last forces.
+        for (int l = 0; l < u.count; ++l) {
+            if (!active[l]) continue;
+            Dragonfly& d = flies[u.index[l]];
+            unpack_lane_state(in, l, d.state);
+            if (computed && !watched[l]) unpack_lane(out, l, d.state, d.eval);
         }
     }
 

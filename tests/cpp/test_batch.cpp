@@ -206,8 +206,26 @@ Scene mixed_scene() {
     return s;
 }
 
+// Sees every step (StepObserver::wants() as it comes: true), so a batch
+// unpacks every lane at every step for it: each step's position, angular
+// velocity and beats.
+struct EveryStep : StepObserver {
+    explicit EveryStep(std::size_t n) : by_dragonfly(n) {}
+    std::vector<std::vector<double>> by_dragonfly;  // each its own: the worker threads observe at once
+    void observe(std::size_t i, long step, const DragonflyState& state, const ForceEvaluation& forces,
+                 FlightMode) override {
+        std::vector<double>& seen = by_dragonfly[i];
+        seen.push_back(static_cast<double>(step));
+        for (int k = 0; k < 3; ++k) seen.push_back(state.body.position[k]);
+        for (int k = 0; k < 3; ++k) seen.push_back(state.body.angular_velocity[k]);
+        seen.push_back(forces.aerodynamic.z);
+        seen.push_back(static_cast<double>(state.drive.beats));
+    }
+};
+
 struct Outcome {
     Recording recording;
+    std::vector<double> every_step;
     std::vector<DragonflyState> states;
     std::vector<ForceEvaluation> forces;
     std::string simd;
@@ -225,7 +243,11 @@ Outcome run(const Scene& scene, const char* simd, int threads) {
     world.step(recorder.steps() / 2 - world.step_count(), &recorder);
     world.step(recorder.steps() - world.step_count(), &recorder);
     world.decide(&recorder);
-    Outcome r{std::move(recorder.recording()), {}, {}, world.simd()};
+    EveryStep every(world.size());
+    world.step(40, &every);  // past the last sample, every step seen
+    std::vector<double> seen;
+    for (const std::vector<double>& one : every.by_dragonfly) seen.insert(seen.end(), one.begin(), one.end());
+    Outcome r{std::move(recorder.recording()), std::move(seen), {}, {}, world.simd()};
     for (std::size_t i = 0; i < world.size(); ++i) {
         r.states.push_back(world.state(i));
         r.forces.push_back(world.forces(i));
@@ -265,13 +287,24 @@ TEST(Batch, AWorldRecordsTheSameBitsWithTheBatchOffAndOn) {
             EXPECT_TRUE(same_array(a.beat_phase, b.beat_phase)) << where;
             EXPECT_TRUE(same_array(a.gait, b.gait)) << where;
             EXPECT_TRUE(same_array(a.state, b.state)) << where;
+            EXPECT_TRUE(same_array(off.every_step, on.every_step)) << where;
             for (std::size_t i = 0; i < off.states.size(); ++i) {
                 const BodyState& x = off.states[i].body;
                 const BodyState& y = on.states[i].body;
                 for (int k = 0; k < 3; ++k) {
                     EXPECT_TRUE(same_bits(x.position[k], y.position[k])) << where << " dragonfly " << i;
                     EXPECT_TRUE(same_bits(x.velocity[k], y.velocity[k])) << where << " dragonfly " << i;
+                    EXPECT_TRUE(same_bits(x.angular_velocity[k], y.angular_velocity[k])) << where << " dragonfly " << i;
                 }
+                EXPECT_TRUE(same_bits(x.attitude.w, y.attitude.w) && same_bits(x.attitude.x, y.attitude.x) &&
+                            same_bits(x.attitude.y, y.attitude.y) && same_bits(x.attitude.z, y.attitude.z))
+                    << where << " dragonfly " << i;
+                EXPECT_TRUE(same_bits(x.angles.heading, y.angles.heading) && same_bits(x.angles.pitch, y.angles.pitch) &&
+                            same_bits(x.angles.bank, y.angles.bank))
+                    << where << " dragonfly " << i;
+                EXPECT_EQ(off.states[i].drive.beats, on.states[i].drive.beats) << where << " dragonfly " << i;
+                EXPECT_TRUE(same_bits(off.states[i].drive.beat_phase, on.states[i].drive.beat_phase))
+                    << where << " dragonfly " << i;
                 for (int w = 0; w < kWingCount; ++w)
                     EXPECT_TRUE(same_bits(off.states[i].filtered_thrust[w], on.states[i].filtered_thrust[w]))
                         << where << " dragonfly " << i;
