@@ -1,7 +1,7 @@
 // Neighbour search for many dragonflies (docs/steering.md, "Many dragonflies"; the paper's section 6): a uniform grid
 // of cells one avoidance radius wide, rebuilt from a snapshot of positions
-// between blocks of steps. A query looks at the 27 cells around a point, so
-// a swarm costs O(N log N) per rebuild instead of N^2 pairs every step. The
+// between blocks of steps. A query looks at the cells its sphere reaches of
+// the 27 around a point (at most 8), so a swarm costs O(N log N) per rebuild instead of N^2 pairs every step. The
 // occupied cells are a cell list: the points sorted by (cell, index), and an
 // open-addressing table from a cell to its run of points, so a query finds
 // each cell in one probe or two rather than by a binary search (83 ns per
@@ -10,6 +10,7 @@
 // cell's points by index.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -29,12 +30,20 @@ public:
     template <typename Fn>
     void for_each_near(const Vec3& at, double radius, Fn&& fn) const {
         if (entries_.empty()) return;
-        const long cx = coordinate(at.x), cy = coordinate(at.y), cz = coordinate(at.z);
-        const double r2 = radius * radius;
-        for (long dx = -1; dx <= 1; ++dx)
-            for (long dy = -1; dy <= 1; ++dy)
-                for (long dz = -1; dz <= 1; ++dz) {
-                    const std::uint64_t k = key(cx + dx, cy + dy, cz + dz);
+        // Only the cells the sphere reaches (at most two a side, of the three
+        // round the point's, since the cell is at least the radius): the same
+        // points in the same order as all 27 cells gave, a third of the look-ups.
+        const double r2 = radius * radius, reach = radius * (1.0 + 1e-9);
+        long lo[3], hi[3];
+        for (int a = 0; a < 3; ++a) {
+            const long c = coordinate(at[a]);
+            lo[a] = std::max(c - 1, coordinate(at[a] - reach));
+            hi[a] = std::min(c + 1, coordinate(at[a] + reach));
+        }
+        for (long x = lo[0]; x <= hi[0]; ++x)
+            for (long y = lo[1]; y <= hi[1]; ++y)
+                for (long z = lo[2]; z <= hi[2]; ++z) {
+                    const std::uint64_t k = key(x, y, z);
                     const Run run = find(k);
                     for (std::uint32_t e = run.begin; e < run.end; ++e) {
                         const int i = entries_[e].second;
@@ -67,7 +76,15 @@ private:
         Run run;
     };
     static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};  // no cell key has all 64 bits set
-    static std::size_t hash(std::uint64_t k) { return static_cast<std::size_t>((k * 0x9E3779B97F4A7C15ull) >> 20); }
+    // splitmix64's finaliser: every bit of the key reaches the low bits the
+    // table uses. (A product's bits 20 and up, as before, never saw x, the top
+    // of the key: a swarm spread along x filled long probe chains, and a
+    // thousand dragonflies' look-ups took a tenth of their step.)
+    static std::size_t hash(std::uint64_t k) {
+        k = (k ^ (k >> 30)) * 0xBF58476D1CE4E5B9ull;
+        k = (k ^ (k >> 27)) * 0x94D049BB133111EBull;
+        return static_cast<std::size_t>(k ^ (k >> 31));
+    }
     Run find(std::uint64_t k) const {
         for (std::size_t s = hash(k) & mask_;; s = (s + 1) & mask_) {
             const Slot& slot = table_[s];
