@@ -326,11 +326,20 @@ struct World::Impl {
         return flies[i].pilot_model ? flight_mode(flies[i].pilot.mode) : FlightMode::Flying;
     }
 
-    // job(u) for every unit: the workers take chunks of about an eighth of
-    // their share each, as they come free, so a thread the system
-    // descheduled holds up the block by one chunk, not by its whole share.
+    // job(u) for every unit. Each worker has its share of the units, the
+    // same every block (so that its dragonflies stay in its core's caches),
+    // and takes it unit by unit (a unit's block is some 30 us: the atomic
+    // costs nothing beside it); a worker done with its own share takes the
+    // units left of the others', so a thread the system descheduled holds
+    // up the block by one unit, not by its whole share.
     // (Each dragonfly's block depends only on its own state and the
     // snapshot: the result is the same whichever thread takes it.)
+    struct alignas(64) Share {
+        std::atomic<std::size_t> next{0};
+        std::size_t end = 0;
+    };
+    std::unique_ptr<Share[]> shares;  // one per worker
+
     template <typename Job>
     void for_each(Job&& job) {
         const std::size_t n = units.size();
@@ -338,14 +347,20 @@ struct World::Impl {
             for (std::size_t i = 0; i < n; ++i) job(units[i]);
             return;
         }
-        const std::size_t chunk = std::max<std::size_t>(1, n / (8 * static_cast<std::size_t>(threads)));
-        std::atomic<std::size_t> next{0};
-        pool->run([&](int) {
-            for (;;) {
-                const std::size_t begin = next.fetch_add(chunk, std::memory_order_relaxed);
-                if (begin >= n) return;
-                const std::size_t end = std::min(n, begin + chunk);
-                for (std::size_t i = begin; i < end; ++i) job(units[i]);
+        const std::size_t t = static_cast<std::size_t>(threads);
+        if (!shares) shares.reset(new Share[t]);
+        for (std::size_t s = 0; s < t; ++s) {
+            shares[s].next.store(n * s / t, std::memory_order_relaxed);
+            shares[s].end = n * (s + 1) / t;
+        }
+        pool->run([&](int worker) {
+            for (std::size_t k = 0; k < t; ++k) {
+                Share& share = shares[(static_cast<std::size_t>(worker) + k) % t];
+                for (;;) {
+                    const std::size_t i = share.next.fetch_add(1, std::memory_order_relaxed);
+                    if (i >= share.end) break;
+                    job(units[i]);
+                }
             }
         });
     }
