@@ -17,10 +17,10 @@ void NeighbourGrid::build(const std::vector<Vec3>& positions, double cell) {
     while (size < 2 * entries_.size()) size *= 2;
     table_.assign(size, Slot{});
     mask_ = size - 1;
-    for (std::size_t e = 0; e < entries_.size();) {
-        const std::uint64_t k = entries_[e].first;
+    for (std::size_t e = 0; e < entries_.size();) {  // a run per column (x, y): the key without its z
+        const std::uint64_t k = entries_[e].first >> kAxisBits;
         std::size_t end = e + 1;
-        while (end < entries_.size() && entries_[end].first == k) ++end;
+        while (end < entries_.size() && (entries_[end].first >> kAxisBits) == k) ++end;
         std::size_t s = hash(k) & mask_;
         while (table_[s].key != kEmpty) s = (s + 1) & mask_;
         table_[s] = Slot{k, Run{static_cast<std::uint32_t>(e), static_cast<std::uint32_t>(end)}};

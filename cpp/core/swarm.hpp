@@ -1,13 +1,15 @@
-// Neighbour search for many dragonflies (docs/steering.md, "Many dragonflies"; the paper's section 6): a uniform grid
-// of cells one avoidance radius wide, rebuilt from a snapshot of positions
-// between blocks of steps. A query looks at the cells its sphere reaches of
-// the 27 around a point (at most 8), so a swarm costs O(N log N) per rebuild instead of N^2 pairs every step. The
-// occupied cells are a cell list: the points sorted by (cell, index), and an
-// open-addressing table from a cell to its run of points, so a query finds
-// each cell in one probe or two rather than by a binary search (83 ns per
+// Neighbour search for many dragonflies (docs/steering.md, "Many
+// dragonflies"; the paper's section 6): a uniform grid of cells one avoidance
+// radius wide, rebuilt from a snapshot of positions between blocks of steps.
+// A query looks at the 27 cells around a point (fewer when its radius is
+// smaller than a cell), so a swarm costs O(N log N) per rebuild instead of
+// N^2 pairs every step. The occupied cells are a cell list: the points
+// sorted by (cell, index), and an open-addressing table from a column of
+// cells (one x and y) to its run of points, so a query finds each of its
+// nine columns in one probe or two rather than by a binary search (83 ns per
 // dragonfly-step at 1,000 dragonflies, 134 at 10,000, went to the searches).
-// Neighbours are visited in the same order as before: cell by cell, each
-// cell's points by index.
+// Neighbours are visited in the same order as before: cell by cell (x, y,
+// z), each cell's points by index.
 #pragma once
 
 #include <algorithm>
@@ -30,9 +32,12 @@ public:
     template <typename Fn>
     void for_each_near(const Vec3& at, double radius, Fn&& fn) const {
         if (entries_.empty()) return;
-        // Only the cells the sphere reaches (at most two a side, of the three
-        // round the point's, since the cell is at least the radius): the same
-        // points in the same order as all 27 cells gave, a third of the look-ups.
+        // The cells the sphere reaches of the 27 round the point's (all three
+        // a side when the radius is the cell, fewer for a smaller one), in
+        // the order x, y, z, each cell's points by index. A column of cells
+        // (one x and y) is one look-up: its cells are one run of the sorted
+        // points, z in the low bits of the key, so a query costs nine
+        // look-ups and short scans instead of 27 look-ups.
         const double r2 = radius * radius, reach = radius * (1.0 + 1e-9);
         long lo[3], hi[3];
         for (int a = 0; a < 3; ++a) {
@@ -41,16 +46,19 @@ public:
             hi[a] = std::min(c + 1, coordinate(at[a] + reach));
         }
         for (long x = lo[0]; x <= hi[0]; ++x)
-            for (long y = lo[1]; y <= hi[1]; ++y)
+            for (long y = lo[1]; y <= hi[1]; ++y) {
+                const Run column = find(key(x, y, 0) >> kAxisBits);
+                if (column.begin == column.end) continue;
                 for (long z = lo[2]; z <= hi[2]; ++z) {
-                    const std::uint64_t k = key(x, y, z);
-                    const Run run = find(k);
-                    for (std::uint32_t e = run.begin; e < run.end; ++e) {
+                    const std::uint64_t cell = key(x, y, z);
+                    for (std::uint32_t e = column.begin; e < column.end; ++e) {
+                        if (entries_[e].first != cell) continue;
                         const int i = entries_[e].second;
                         const Vec3 d = (*positions_)[i] - at;
                         if (glm::dot(d, d) < r2) fn(i);
                     }
                 }
+            }
     }
 
 private:
@@ -61,13 +69,13 @@ private:
         constexpr double kLimit = 1073741824.0;  // 2^30 cells
         return c >= -kLimit && c <= kLimit ? static_cast<long>(c) : (c > 0.0 ? 1073741824L : -1073741824L);
     }
+    static constexpr int kAxisBits = 21;  // per axis: cells of 0.5 m cover +-500 km
     static std::uint64_t key(long x, long y, long z) {
-        // 21 bits per axis: cells of 0.5 m cover +-500 km.
-        const std::uint64_t m = (1u << 21) - 1;
-        return ((static_cast<std::uint64_t>(x) & m) << 42) | ((static_cast<std::uint64_t>(y) & m) << 21) |
-               (static_cast<std::uint64_t>(z) & m);
+        const std::uint64_t m = (1u << kAxisBits) - 1;
+        return ((static_cast<std::uint64_t>(x) & m) << (2 * kAxisBits)) |
+               ((static_cast<std::uint64_t>(y) & m) << kAxisBits) | (static_cast<std::uint64_t>(z) & m);
     }
-    // The points of one cell: entries_[begin, end).
+    // The points of one column of cells: entries_[begin, end).
     struct Run {
         std::uint32_t begin = 0, end = 0;
     };

@@ -97,6 +97,25 @@ struct World::Impl {
         if (perching) list_claims();
     }
 
+    // What the neighbours do to each pilot (eq. 24, 25) for the block that
+    // starts at this step, from the snapshot: all of them at once, in
+    // parallel, before the steps (so that the grid stays in the caches
+    // while it is read a thousand times, not between a batch's steps).
+    void avoid_all() {
+        if (step % kStepsPerBlock != 0 || !avoiding()) return;
+        for_each([&](const Unit& u) {
+            for (int l = 0; l < u.count; ++l) {
+                Dragonfly& d = flies[u.index[l]];
+                if (!d.pilot_model) continue;
+                const Avoidance a = avoidance(grid, snapshot, route_points, static_cast<int>(u.index[l]), d.model.params);
+                d.around.push = a.push;
+                d.around.displacement = a.displacement;
+                d.around.displaced = a.displacement != Vec3(0.0);
+                d.around.crowded_target = a.crowded ? d.pilot.target : -1;
+            }
+        });
+    }
+
     // Every dragonfly waiting for, landing on or sitting on a perch (the
     // capacity is reserved for all: no allocation).
     void list_claims() {
@@ -129,16 +148,7 @@ struct World::Impl {
     void steer(std::size_t i, long k) {
         Dragonfly& d = flies[i];
         if (!d.pilot_model) return;
-        if (k % kStepsPerBlock == 0) {
-            if (avoiding()) {
-                const Avoidance a = avoidance(grid, snapshot, route_points, static_cast<int>(i), d.model.params);
-                d.around.push = a.push;
-                d.around.displacement = a.displacement;
-                d.around.displaced = a.displacement != Vec3(0.0);
-                d.around.crowded_target = a.crowded ? d.pilot.target : -1;
-            }
-            if (!d.plan.tracked.empty()) follow_targets(d.plan, tracks, k * dt);
-        }
+        if (k % kStepsPerBlock == 0 && !d.plan.tracked.empty()) follow_targets(d.plan, tracks, k * dt);
         // The pilot decides at its control_rate and its rates hold in between
         // (advance() turns the body under them, its angular velocity
         // following); the beat meter reads every step.
@@ -463,7 +473,10 @@ void World::step(long n, StepObserver* observer) {
     while (w.step < end) {
         const long from = w.step, to = std::min(end, (from / kStepsPerBlock + 1) * kStepsPerBlock);
         const bool decided = w.decided;
-        if (!decided) w.take_snapshot();
+        if (!decided) {
+            w.take_snapshot();
+            w.avoid_all();
+        }
         w.for_each([&](const Unit& u) { w.step_unit(u, from, to, decided, observer); });
         w.step = to;
         w.decided = false;
@@ -475,6 +488,7 @@ void World::decide(StepObserver* observer) {
     Impl& w = *impl_;
     if (w.decided) return;
     w.take_snapshot();
+    w.avoid_all();
     w.for_each([&](const Unit& u) {
         if (!u.models) return w.decide(u.index[0], w.step, observer);
         bool all[kBatchLanes];

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <set>
 
 #include "route.hpp"
@@ -158,6 +160,31 @@ TEST(NeighbourGrid, FindsExactlyTheNeighboursWithinTheRadius) {
         for (int j = 0; j < 500; ++j)
             if (glm::length(points[j] - points[i]) < radius) expected.insert(j);
         EXPECT_EQ(found, expected) << i;
+    }
+}
+
+// The neighbours come cell by cell (x, then y, then z), each cell's by
+// index: the order eq. 24's sum takes them in, which its bits depend on.
+TEST(NeighbourGrid, VisitsNeighboursCellByCellThenByIndex) {
+    Random rng(12, 0);
+    std::vector<Vec3> points(600);
+    for (auto& q : points) q = Vec3(3 * rng.uniform() - 1.5, 3 * rng.uniform() - 1.5, 1.5 * rng.uniform());
+    const double cell = 0.5;
+    NeighbourGrid grid;
+    grid.build(points, cell);
+    for (double radius : {0.5, 0.3}) {
+        for (int i = 0; i < 600; i += 11) {
+            std::vector<int> found;
+            grid.for_each_near(points[i], radius, [&](int j) { found.push_back(j); });
+            std::vector<std::array<double, 4>> expected;
+            for (int j = 0; j < 600; ++j)
+                if (glm::length(points[j] - points[i]) < radius)
+                    expected.push_back({std::floor(points[j].x / cell), std::floor(points[j].y / cell),
+                                        std::floor(points[j].z / cell), double(j)});
+            std::sort(expected.begin(), expected.end());
+            ASSERT_EQ(found.size(), expected.size()) << i;
+            for (std::size_t k = 0; k < found.size(); ++k) EXPECT_EQ(found[k], int(expected[k][3])) << i << " " << k;
+        }
     }
 }
 
