@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
 #include <cstring>
 #include <deque>
@@ -60,6 +61,12 @@ private:
 
 }  // namespace
 
+// Asks for the cache lines of [p, p + bytes) (a hint; no effect on results).
+void prefetch(const void* p, std::size_t bytes) {
+    const char* c = static_cast<const char*>(p);
+    for (std::size_t at = 0; at < bytes; at += 64) __builtin_prefetch(c + at);
+}
+
 struct World::Impl {
     std::vector<DragonflySetup> setups;
     std::vector<MovingTarget> tracks;  // the scene's moving targets, which plans follow
@@ -83,15 +90,24 @@ struct World::Impl {
 
     bool avoiding() const { return avoid_cell > 0.0 && flies.size() > 1; }
 
+    long snapshot_at = -1;  // the step whose positions `snapshot` holds, written by the units' blocks
+    std::atomic<bool> any_left{false};  // a dragonfly has left the envelope (check_envelope() looks)
+
+    // Dragonfly i's entry of the neighbour snapshot: where it is, what it holds or flies to.
+    void snap(std::size_t i) {
+        const Dragonfly& d = flies[i];
+        snapshot[i] = d.state.body.position;
+        route_points[i] = d.pilot_model ? route_point(d.plan, d.pilot) : RoutePoint{};
+    }
+
     // The neighbour snapshot and the perch claims, at the start of each block.
+    // A block that ended here has written each of its dragonflies' entries
+    // while they were in the cache (step_unit); otherwise they are taken now.
     void take_snapshot() {
         if (step % kStepsPerBlock != 0) return;
         if (avoiding()) {
-            for (std::size_t i = 0; i < flies.size(); ++i) {
-                const Dragonfly& d = flies[i];
-                snapshot[i] = d.state.body.position;
-                route_points[i] = d.pilot_model ? route_point(d.plan, d.pilot) : RoutePoint{};
-            }
+            if (snapshot_at != step)
+                for (std::size_t i = 0; i < flies.size(); ++i) snap(i);
             grid.build(snapshot, avoid_cell);
         }
         if (perching) list_claims();
@@ -197,12 +213,17 @@ struct World::Impl {
                 advance(d.model, d.state, d.eval, dt);
                 if (!inside_envelope(d.state)) {
                     d.left_envelope = k;
+                    any_left.store(true, std::memory_order_relaxed);
                     break;
                 }
             }
-            return;
+        } else {
+            step_batch(u, from, to, decided, observer);
         }
-        step_batch(u, from, to, decided, observer);
+        // The next block's snapshot entries (take_snapshot), while this
+        // unit's dragonflies are in the cache.
+        if (to % kStepsPerBlock == 0 && avoiding())
+            for (int l = 0; l < u.count; ++l) snap(u.index[l]);
     }
 
     // Whether dragonfly i's DragonflyState must be its lane's at step k: its
@@ -218,6 +239,18 @@ struct World::Impl {
     // between, the kernels turn it under the held controls, and a completed
     // beat is counted and read by the beat meter from the lanes.
     void step_batch(const Unit& u, long from, long to, bool decided, StepObserver* observer) {
+        // What the block's first decisions read, asked for at once: in a swarm
+        // larger than the caches each lane's would otherwise miss one after
+        // the other, the eight pilots waiting on memory in turn.
+        for (int l = 0; l < u.count; ++l) {
+            const Dragonfly& d = flies[u.index[l]];
+            prefetch(&d.state, offsetof(DragonflyState, tethered));
+            prefetch(&d.pilot, sizeof(PilotState));
+            prefetch(&d.around, sizeof(Neighbours));
+            if (d.pilot_model) prefetch(&*d.pilot_model, sizeof(PilotModel));
+            if (d.pilot.target < static_cast<int>(d.plan.targets.size()))
+                prefetch(&d.plan.targets[d.pilot.target], sizeof(Target));
+        }
         bool active[kBatchLanes] = {}, fresh[kBatchLanes] = {}, watched[kBatchLanes] = {};
         int flying = u.count;
         for (int l = 0; l < u.count; ++l) active[l] = fresh[l] = true;
@@ -268,6 +301,7 @@ struct World::Impl {
                     unpack_lane_state(in, l, d.state);
                     if (computed) unpack_lane(out, l, d.state, d.eval);
                     d.left_envelope = k;
+                    any_left.store(true, std::memory_order_relaxed);
                     active[l] = false;
                     --flying;
                 }
@@ -320,6 +354,7 @@ struct World::Impl {
     // Stops the run (SceneError) when a dragonfly has left the physical
     // envelope (envelope.hpp), naming it, the time and what went wrong.
     void check_envelope() const {
+        if (!any_left.load(std::memory_order_relaxed)) return;
         for (std::size_t i = 0; i < flies.size(); ++i) {
             if (flies[i].left_envelope < 0) continue;
             const std::string problem = envelope_problem(flies[i].state);
@@ -478,6 +513,7 @@ void World::step(long n, StepObserver* observer) {
             w.avoid_all();
         }
         w.for_each([&](const Unit& u) { w.step_unit(u, from, to, decided, observer); });
+        if (to % kStepsPerBlock == 0) w.snapshot_at = to;
         w.step = to;
         w.decided = false;
         w.check_envelope();
