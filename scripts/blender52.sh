@@ -118,7 +118,7 @@ case "${1:-test}" in
     ;;
   screenshot)  # a real Blender 5.2 window on a virtual X server, grabbed with xwd (scripts/screenshot_panel.py)
     out=${2:-docs/images/panel.png}
-    size=${DRAGONFLY_SCREEN:-1280x1300}  # every sub-panel open (PNG --open-all) needs about 1280x3800
+    size=${DRAGONFLY_SCREEN:-1280x1600}  # the Bake panel whole; every sub-panel open (PNG --open-all) needs about 1280x3800
     log "the Dragonfly sidebar in a Blender 5.2 window under Xvfb -> $out"
     # The script fails on a Python traceback; Blender's own complaints about
     # a layout (a property or operator that is not there) are C-side

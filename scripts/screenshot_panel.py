@@ -1,7 +1,7 @@
 """A picture of the Dragonfly sidebar from a real Blender window:
 docs/images/panel.png.
 
-    xvfb-run -a -s "-screen 0 1280x1300x24" blender --factory-startup --window-geometry 0 0 1280 1300 \
+    xvfb-run -a -s "-screen 0 1280x1600x24" blender --factory-startup --window-geometry 0 0 1280 1600 \
         --python-exit-code 1 --python scripts/screenshot_panel.py [-- --out docs/images/panel.png]
 
 (`scripts/blender52.sh screenshot` runs it so in the sid chroot's Blender
