@@ -77,8 +77,14 @@ struct World::Impl {
     long step = 0;
     bool decided = false;  // the current step's decision is taken
     double avoid_cell = 0.0;
-    std::vector<Vec3> snapshot;            // positions, for the grid
-    std::vector<RoutePoint> route_points;  // what each holds or flies to
+    // The neighbour snapshot, double-buffered: the block reads one while its
+    // units write the next block's entries into the other as they finish.
+    struct Snapshot {
+        std::vector<Vec3> positions;         // for the grid
+        std::vector<RoutePoint> route_points;  // what each holds or flies to
+    };
+    Snapshot snapshots[2];
+    int current = 0;  // the snapshot this block reads
     NeighbourGrid grid;
     bool perching = false;            // more than one dragonfly, and a perch on some route
     std::vector<PerchClaim> claims;   // who uses which perch, as of the snapshot
@@ -90,46 +96,49 @@ struct World::Impl {
 
     bool avoiding() const { return avoid_cell > 0.0 && flies.size() > 1; }
 
-    long snapshot_at = -1;  // the step whose positions `snapshot` holds, written by the units' blocks
+    long next_at = -1;  // the step whose entries the other snapshot holds, written by the units' blocks
     std::atomic<bool> any_left{false};  // a dragonfly has left the envelope (check_envelope() looks)
 
-    // Dragonfly i's entry of the neighbour snapshot: where it is, what it holds or flies to.
-    void snap(std::size_t i) {
+    // Dragonfly i's entry of a neighbour snapshot: where it is, what it holds or flies to.
+    void snap(Snapshot& into, std::size_t i) const {
         const Dragonfly& d = flies[i];
-        snapshot[i] = d.state.body.position;
-        route_points[i] = d.pilot_model ? route_point(d.plan, d.pilot) : RoutePoint{};
+        into.positions[i] = d.state.body.position;
+        into.route_points[i] = d.pilot_model ? route_point(d.plan, d.pilot) : RoutePoint{};
     }
 
     // The neighbour snapshot and the perch claims, at the start of each block.
     // A block that ended here has written each of its dragonflies' entries
-    // while they were in the cache (step_unit); otherwise they are taken now.
+    // into the other snapshot while they were in the cache (step_unit):
+    // that one is read now; otherwise they are taken now.
     void take_snapshot() {
         if (step % kStepsPerBlock != 0) return;
         if (avoiding()) {
-            if (snapshot_at != step)
-                for (std::size_t i = 0; i < flies.size(); ++i) snap(i);
-            grid.build(snapshot, avoid_cell);
+            if (next_at == step) {
+                current = 1 - current;
+            } else {
+                for (std::size_t i = 0; i < flies.size(); ++i) snap(snapshots[current], i);
+            }
+            grid.build(snapshots[current].positions, avoid_cell);
         }
         if (perching) list_claims();
     }
 
-    // What the neighbours do to each pilot (eq. 24, 25) for the block that
-    // starts at this step, from the snapshot: all of them at once, in
-    // parallel, before the steps (so that the grid stays in the caches
-    // while it is read a thousand times, not between a batch's steps).
-    void avoid_all() {
+    // What the neighbours do to the unit's pilots (eq. 24, 25) for the block
+    // that starts at this step, from the snapshot: at the start of the
+    // unit's block, in the same dispatch to the workers as its steps (a
+    // dispatch of its own cost the two threads a wake-up more each block).
+    void avoid(const Unit& u) {
         if (step % kStepsPerBlock != 0 || !avoiding()) return;
-        for_each([&](const Unit& u) {
-            for (int l = 0; l < u.count; ++l) {
-                Dragonfly& d = flies[u.index[l]];
-                if (!d.pilot_model) continue;
-                const Avoidance a = avoidance(grid, snapshot, route_points, static_cast<int>(u.index[l]), d.model.params);
-                d.around.push = a.push;
-                d.around.displacement = a.displacement;
-                d.around.displaced = a.displacement != Vec3(0.0);
-                d.around.crowded_target = a.crowded ? d.pilot.target : -1;
-            }
-        });
+        for (int l = 0; l < u.count; ++l) {
+            Dragonfly& d = flies[u.index[l]];
+            if (!d.pilot_model) continue;
+            const Snapshot& now = snapshots[current];
+            const Avoidance a = avoidance(grid, now.positions, now.route_points, static_cast<int>(u.index[l]), d.model.params);
+            d.around.push = a.push;
+            d.around.displacement = a.displacement;
+            d.around.displaced = a.displacement != Vec3(0.0);
+            d.around.crowded_target = a.crowded ? d.pilot.target : -1;
+        }
     }
 
     // Every dragonfly waiting for, landing on or sitting on a perch (the
@@ -223,7 +232,7 @@ struct World::Impl {
         // The next block's snapshot entries (take_snapshot), while this
         // unit's dragonflies are in the cache.
         if (to % kStepsPerBlock == 0 && avoiding())
-            for (int l = 0; l < u.count; ++l) snap(u.index[l]);
+            for (int l = 0; l < u.count; ++l) snap(snapshots[1 - current], u.index[l]);
     }
 
     // Whether dragonfly i's DragonflyState must be its lane's at step k: its
@@ -474,8 +483,10 @@ World::World(const Scene& scene, int threads) : impl_(new Impl) {
     w.claims.reserve(n);
     for (std::size_t i = 0; i < n; ++i)
         w.flies[i].around.queue = {w.perching ? &w.claims : nullptr, static_cast<int>(i)};
-    w.snapshot.resize(n);
-    w.route_points.resize(n);
+    for (Impl::Snapshot& shot : w.snapshots) {
+        shot.positions.resize(n);
+        shot.route_points.resize(n);
+    }
     // More threads than twice the cores (or 8) would only wait for each
     // other, and their stacks would crowd a limited address space.
     const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
@@ -508,12 +519,12 @@ void World::step(long n, StepObserver* observer) {
     while (w.step < end) {
         const long from = w.step, to = std::min(end, (from / kStepsPerBlock + 1) * kStepsPerBlock);
         const bool decided = w.decided;
-        if (!decided) {
-            w.take_snapshot();
-            w.avoid_all();
-        }
-        w.for_each([&](const Unit& u) { w.step_unit(u, from, to, decided, observer); });
-        if (to % kStepsPerBlock == 0) w.snapshot_at = to;
+        if (!decided) w.take_snapshot();
+        w.for_each([&](const Unit& u) {
+            if (!decided) w.avoid(u);
+            w.step_unit(u, from, to, decided, observer);
+        });
+        if (to % kStepsPerBlock == 0) w.next_at = to;
         w.step = to;
         w.decided = false;
         w.check_envelope();
@@ -524,8 +535,8 @@ void World::decide(StepObserver* observer) {
     Impl& w = *impl_;
     if (w.decided) return;
     w.take_snapshot();
-    w.avoid_all();
     w.for_each([&](const Unit& u) {
+        w.avoid(u);
         if (!u.models) return w.decide(u.index[0], w.step, observer);
         bool all[kBatchLanes];
         std::fill(all, all + kBatchLanes, true);
