@@ -89,7 +89,10 @@ void pack_lane(LaneStates& s, int lane, const DragonflyState& state) {
 }
 
 void pack_lane_forces(LaneForces& f, int lane, const ForceEvaluation& forces) {
-    for (int k = 0; k < 3; ++k) f.aerodynamic[k][lane] = forces.aerodynamic[k];
+    for (int k = 0; k < 3; ++k) {
+        f.aerodynamic[k][lane] = forces.aerodynamic[k];
+        f.angular_velocity[k][lane] = forces.angular_velocity[k];
+    }
     for (int w = 0; w < kWingCount; ++w) f.thrust[w][lane] = forces.thrust[w];
 }
 
@@ -130,7 +133,11 @@ bool lane_inside_envelope(const LaneStates& s, int lane) {
     return v2 <= kMaxSpeedSquared && r2 <= kMaxRange * kMaxRange && std::isfinite(q + w + drive);
 }
 
-void unpack_lane(const LaneForces& f, int lane, const DragonflyState& state, ForceEvaluation& out) {
+void keep_angular_velocity(const LaneStates& s, LaneForces& f) {
+    std::memcpy(f.angular_velocity, s.angular_velocity, sizeof f.angular_velocity);
+}
+
+void unpack_lane(const LaneForces& f, int lane, ForceEvaluation& out) {
     for (int k = 0; k < 3; ++k) out.aerodynamic[k] = f.aerodynamic[k][lane];
     for (int w = 0; w < kWingCount; ++w) {
         for (int k = 0; k < 3; ++k) out.wing_force[w][k] = f.wing_force[w][k][lane];
@@ -139,7 +146,7 @@ void unpack_lane(const LaneForces& f, int lane, const DragonflyState& state, For
         out.thrust[w] = f.thrust[w][lane];
         out.induced[w] = f.induced[w][lane];
     }
-    out.angular_velocity = state.body.angular_velocity;
+    for (int k = 0; k < 3; ++k) out.angular_velocity[k] = f.angular_velocity[k][lane];
 }
 
 namespace lanes {

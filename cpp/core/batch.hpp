@@ -80,6 +80,10 @@ struct alignas(64) LaneForces {
     double sin_alpha[kWingCount][kBatchLanes];
     double thrust[kWingCount][kBatchLanes];
     double induced[kWingCount][kBatchLanes];
+    // The body's angular velocity the forces were found at (ForceEvaluation's;
+    // not the kernels': the world copies it from the lanes' state, which
+    // advance() then moves on to the next step's).
+    double angular_velocity[3][kBatchLanes];
 };
 
 // evaluate_forces() of a kinematic dragonfly, for every lane, in `wind` at
@@ -114,7 +118,10 @@ BatchKernels batch_kernels(BatchArch arch);  // none for Off
 bool batchable(const DragonflyModel& model);  // the kinematic attitude
 void fill_lane_model(LaneModels& lanes, int lane, const DragonflyModel& model);
 void pack_lane(LaneStates& lanes, int lane, const DragonflyState& state);
-void unpack_lane(const LaneForces& lanes, int lane, const DragonflyState& state, ForceEvaluation& out);
+void unpack_lane(const LaneForces& lanes, int lane, ForceEvaluation& out);
+// The state's angular velocity, which the forces were just evaluated at, into
+// LaneForces::angular_velocity (before advance() moves it on).
+void keep_angular_velocity(const LaneStates& states, LaneForces& forces);
 // What advance() reads of a decision taken before (World::decide()).
 void pack_lane_forces(LaneForces& lanes, int lane, const ForceEvaluation& forces);
 // advance()'s result into the lane's state.

@@ -59,13 +59,13 @@ private:
     std::deque<DragonflyModel> models_;  // one dt per scene: the parameters are the key
 };
 
-}  // namespace
-
 // Asks for the cache lines of [p, p + bytes) (a hint; no effect on results).
 void prefetch(const void* p, std::size_t bytes) {
     const char* c = static_cast<const char*>(p);
     for (std::size_t at = 0; at < bytes; at += 64) __builtin_prefetch(c + at);
 }
+
+}  // namespace
 
 struct World::Impl {
     std::vector<DragonflySetup> setups;
@@ -203,10 +203,11 @@ struct World::Impl {
             if (active[l]) steer(u.index[l], k);
         for (int l = 0; l < kBatchLanes; ++l) pack_lane(in, l, flies[u.index[l < u.count ? l : 0]].state);
         kernels.forces(*u.models, in, out, wind.still() ? nullptr : &wind, k * dt);
+        keep_angular_velocity(in, out);
         for (int l = 0; l < u.count; ++l) {
             if (!active[l]) continue;
             Dragonfly& d = flies[u.index[l]];
-            unpack_lane(out, l, d.state, d.eval);
+            unpack_lane(out, l, d.eval);
             if (observer) observer->observe(u.index[l], k, d.state, d.eval, mode(u.index[l]));
         }
     }
@@ -235,9 +236,9 @@ struct World::Impl {
             for (int l = 0; l < u.count; ++l) snap(snapshots[1 - current], u.index[l]);
     }
 
-    // Whether dragonfly i's DragonflyState must be its lane's at step k: its
-    // pilot decides (or takes the block's neighbours), or the observer
-    // looks at it.
+    // Whether the pilot acts at step k, so that the dragonfly's
+    // DragonflyState must be its lane's: it decides, or (at a block's start)
+    // its plan follows its moving targets.
     bool steers(const Dragonfly& d, long k) const {
         return d.pilot_model && (!d.state.controls || k % d.decision_steps == 0 || k % kStepsPerBlock == 0);
     }
@@ -287,10 +288,11 @@ struct World::Impl {
                     }
                 }
                 kernels.forces(*u.models, in, out, wind.still() ? nullptr : &wind, k * dt);
+                keep_angular_velocity(in, out);
                 for (int l = 0; l < u.count; ++l) {
                     if (!active[l] || !watched[l]) continue;
                     Dragonfly& d = flies[u.index[l]];
-                    unpack_lane(out, l, d.state, d.eval);
+                    unpack_lane(out, l, d.eval);
                     observer->observe(u.index[l], k, d.state, d.eval, mode(u.index[l]));
                 }
             }
@@ -308,7 +310,7 @@ struct World::Impl {
                 }
                 if (!lane_inside_envelope(in, l)) {
                     unpack_lane_state(in, l, d.state);
-                    if (computed) unpack_lane(out, l, d.state, d.eval);
+                    if (computed) unpack_lane(out, l, d.eval);
                     d.left_envelope = k;
                     any_left.store(true, std::memory_order_relaxed);
                     active[l] = false;
@@ -321,7 +323,7 @@ struct World::Impl {
             if (!active[l]) continue;
             Dragonfly& d = flies[u.index[l]];
             unpack_lane_state(in, l, d.state);
-            if (computed && !watched[l]) unpack_lane(out, l, d.state, d.eval);
+            if (computed && !watched[l]) unpack_lane(out, l, d.eval);
         }
     }
 

@@ -152,10 +152,11 @@ TEST(Batch, EveryKernelGivesEachLaneTheScalarBits) {
         for (BatchArch arch : archs_here()) {
             LaneForces out;
             batch_kernels(arch).forces(lanes, in, out, wind, time);
+            keep_angular_velocity(in, out);
             for (int l = 0; l < kBatchLanes; ++l) {
                 ForceEvaluation scalar, batched;
                 evaluate_forces(models[l], states[l], scalar, wind, time);
-                unpack_lane(out, l, states[l], batched);
+                unpack_lane(out, l, batched);
                 expect_same(scalar, batched, std::string(batch_arch_name(arch)) + " round " +
                                                  std::to_string(round) + " lane " + std::to_string(l));
             }
@@ -245,6 +246,7 @@ Outcome run(const Scene& scene, const char* simd, int threads) {
     world.decide(&recorder);
     EveryStep every(world.size());
     world.step(40, &every);  // past the last sample, every step seen
+    world.step(7);           // and unseen: the lanes unpacked only at the block's end
     std::vector<double> seen;
     for (const std::vector<double>& one : every.by_dragonfly) seen.insert(seen.end(), one.begin(), one.end());
     Outcome r{std::move(recorder.recording()), std::move(seen), {}, {}, world.simd()};
