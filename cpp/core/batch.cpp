@@ -129,7 +129,8 @@ bool lane_inside_envelope(const LaneStates& s, int lane) {
     const double v2 = glm::dot(v, v), r2 = glm::dot(p, p);
     const double q = s.attitude[0][lane] + s.attitude[1][lane] + s.attitude[2][lane] + s.attitude[3][lane];
     const double w = s.angular_velocity[0][lane] + s.angular_velocity[1][lane] + s.angular_velocity[2][lane];
-    const double drive = s.frequency[lane] + s.amplitude[lane] + s.stroke_plane[lane] + s.beat_phase[lane] + s.gait[lane];
+    const double drive =
+        s.frequency[lane] + s.amplitude[lane] + s.stroke_plane[lane] + s.beat_phase[lane] + s.gait[lane];
     return v2 <= kMaxSpeedSquared && r2 <= kMaxRange * kMaxRange && std::isfinite(q + w + drive);
 }
 

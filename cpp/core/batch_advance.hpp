@@ -2,9 +2,10 @@
 // body integrates (body.cpp: eq. 14, 15, the attitude at its angular
 // velocity without a pilot), the wake filter follows (wake.hpp), the beat
 // phase advances, and the controls move the drive and turn the attitude
-// angles (turn_kinematic), the angular velocity following them. Every branch of dragonfly.cpp's advance() is a
-// select on the lane's own flags; the quaternion arithmetic is GLM's
-// (glm/detail/type_quat.inl, ext/quaternion_geometric.inl).
+// angles (turn_kinematic), the angular velocity following them. Every
+// branch of dragonfly.cpp's advance() is a select on the lane's own flags;
+// the quaternion arithmetic is GLM's (glm/detail/type_quat.inl,
+// ext/quaternion_geometric.inl).
 #pragma once
 
 #include "batch.hpp"

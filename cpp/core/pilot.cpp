@@ -22,7 +22,6 @@ constexpr double kStrokePlaneSpeedSlope = 0.04 / kDegree;
 
 double horizontal_length(const Vec3& v) { return std::sqrt(v.x * v.x + v.y * v.y); }
 
-
 // The laws of one mode at one instant, building its controls.
 struct Steer {
     const PilotModel& model;

@@ -133,7 +133,8 @@ struct World::Impl {
             Dragonfly& d = flies[u.index[l]];
             if (!d.pilot_model) continue;
             const Snapshot& now = snapshots[current];
-            const Avoidance a = avoidance(grid, now.positions, now.route_points, static_cast<int>(u.index[l]), d.model.params);
+            const Avoidance a =
+                avoidance(grid, now.positions, now.route_points, static_cast<int>(u.index[l]), d.model.params);
             d.around.push = a.push;
             d.around.displacement = a.displacement;
             d.around.displaced = a.displacement != Vec3(0.0);
