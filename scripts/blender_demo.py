@@ -139,9 +139,9 @@ BREEZE_SPEED = 0.5  # m/s at the hover point (Wind per strength 1 m/s)
 BREEZE_RADIUS = 0.7  # m: a local wind round the hover point, clear of the perches
 # The fly: still until FLY_FRAMES[0], then 0.8 m/s along a line 0.7 m in front of the twig's perch,
 # across where the hanging dragonfly faces (+y, a little +x: it hangs on the twig's +y side), a little
-# above it, closest at frame 409 (17 s), after it has landed (at 14.5 s).
+# above it, closest at frame 409 (17 s), after it has landed (at 11 s).
 FLY_FRAMES = (337, 481)
-HUNT_FRAME = 436  # the preview's shot of the hunt: 2 frames before the catch (frame 438)
+HUNT_FRAME = 401  # the preview's shot of the hunt: 2 frames before the catch (frame 403)
 FLY_LINE = ((0.94, 0.83, 1.05), (5.5, -0.71, 1.05))
 
 
@@ -202,7 +202,10 @@ def build_demo_scene(scripting):
     scene = bpy.context.scene
     scene.render.fps, scene.render.fps_base = 24, 1.0
     scene.frame_start, scene.frame_end = 1, 25 * 24
-    scene.dragonfly.seed = 7
+    # The cruise's zigzag (the seed) brings the hunter onto the twig facing
+    # the fly's line whatever the pilot's control_rate (seed 7, the demo's
+    # before, caught the fly only with the pilot deciding at 4 kHz or more).
+    scene.dragonfly.seed = 9
     ground()
     stone((2.0, 1.0, 0.12), 0.2)  # its top at z = 0.24
     twig((3.2, -0.8, 0.0), (3.0, -0.6, 0.9))
