@@ -40,7 +40,7 @@ struct Dragonfly {
 struct Unit {
     int count = 1;
     std::size_t index[kBatchLanes] = {};
-    std::unique_ptr<LaneModels> models;  // a batch's lanes; none: one dragonfly, stepped alone
+    std::shared_ptr<const LaneModels> models;  // a batch's lanes (shared by alike batches); none: stepped alone
 };
 
 // The models of a scene's dragonflies, built once per distinct parameter set
@@ -335,11 +335,24 @@ struct World::Impl {
         units.clear();
         kernels = batch_kernels(arch);
         Unit batch;
+        // Batches whose lanes are alike (a swarm of one species) share one
+        // LaneModels, which then stays in the cache from unit to unit (ten
+        // thousand dragonflies' own would be 13 MB, read every block).
+        std::vector<std::shared_ptr<const LaneModels>> distinct;
         auto close = [&] {
             if (batch.count >= 2) {
-                batch.models.reset(new LaneModels);
+                std::shared_ptr<LaneModels> lanes(new LaneModels());  // zeroed, padding too: compared below
                 for (int l = 0; l < kBatchLanes; ++l)
-                    fill_lane_model(*batch.models, l, flies[batch.index[l < batch.count ? l : 0]].model);
+                    fill_lane_model(*lanes, l, flies[batch.index[l < batch.count ? l : 0]].model);
+                for (const auto& seen : distinct)
+                    if (std::memcmp(seen.get(), lanes.get(), sizeof(LaneModels)) == 0) {
+                        batch.models = seen;
+                        break;
+                    }
+                if (!batch.models) {
+                    batch.models = lanes;
+                    if (distinct.size() < 16) distinct.push_back(lanes);  // a few kinds; beyond them, each its own
+                }
                 units.push_back(std::move(batch));
             } else if (batch.count == 1) {
                 Unit one;
