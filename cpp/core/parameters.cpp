@@ -195,7 +195,7 @@ std::vector<ParameterInfo> make_table() {
          "(a whole number of steps, at least one) and the rates they set are held in between; the beat "
          "meter still reads every step",
          "stated reason: 24 decisions a beat at 41.5 Hz, on beat-averaged motion, act as if continuous (the "
-         "steering tests hold from 750 Hz to every step; at 500 Hz three fail: docs/steering.md); a "
+         "steering tests hold at 750, 1000 and 2000 Hz and every step; at 500 Hz three fail: docs/steering.md); a "
          "dragonfly's own wing responses to the prey's image lag it by ca. 30 ms (Olberg et al. 2007, "
          "J. Comp. Physiol. A 193, 685), thirty times longer"},
         {"hover_settle_speed", "m/s", &Parameters::hover_settle_speed, 0.05, 0.0, 10.0,
