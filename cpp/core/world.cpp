@@ -195,18 +195,17 @@ struct World::Impl {
         if (observer) observer->observe(i, k, d.state, d.eval, mode(i));
     }
 
-    // decide() for a batch's lanes still in flight: the pilots one by one,
-    // the forces of all together (a lane no dragonfly fills computes lane
-    // 0's again, unread). `in` keeps the lanes' states for advance().
-    void decide(const Unit& u, long k, StepObserver* observer, const bool (&active)[kBatchLanes], LaneStates& in,
-                LaneForces& out) {
-        for (int l = 0; l < u.count; ++l)
-            if (active[l]) steer(u.index[l], k);
+    // decide() for a batch (World::decide()): the pilots one by one, the
+    // forces of all together (a lane no dragonfly fills computes lane 0's
+    // again, unread); step_batch() packs them again for the step.
+    void decide(const Unit& u, long k, StepObserver* observer) {
+        for (int l = 0; l < u.count; ++l) steer(u.index[l], k);
+        LaneStates in;
+        LaneForces out;
         for (int l = 0; l < kBatchLanes; ++l) pack_lane(in, l, flies[u.index[l < u.count ? l : 0]].state);
         kernels.forces(*u.models, in, out, wind.still() ? nullptr : &wind, k * dt);
         keep_angular_velocity(in, out);
         for (int l = 0; l < u.count; ++l) {
-            if (!active[l]) continue;
             Dragonfly& d = flies[u.index[l]];
             unpack_lane(out, l, d.eval);
             if (observer) observer->observe(u.index[l], k, d.state, d.eval, mode(u.index[l]));
@@ -241,7 +240,8 @@ struct World::Impl {
     // DragonflyState must be its lane's: it decides, or (at a block's start)
     // its plan follows its moving targets.
     bool steers(const Dragonfly& d, long k) const {
-        return d.pilot_model && (!d.state.controls || k % d.decision_steps == 0 || k % kStepsPerBlock == 0);
+        return d.pilot_model && (!d.state.controls || k % d.decision_steps == 0 ||
+                                 (k % kStepsPerBlock == 0 && !d.plan.tracked.empty()));
     }
 
     // step_unit() of a batch. Its lanes stay packed from step to step: a
@@ -554,11 +554,7 @@ void World::decide(StepObserver* observer) {
     w.for_each([&](const Unit& u) {
         w.avoid(u);
         if (!u.models) return w.decide(u.index[0], w.step, observer);
-        bool all[kBatchLanes];
-        std::fill(all, all + kBatchLanes, true);
-        LaneStates in;
-        LaneForces out;
-        w.decide(u, w.step, observer, all, in, out);
+        w.decide(u, w.step, observer);
     });
     w.decided = true;
 }
