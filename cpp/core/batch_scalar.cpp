@@ -7,11 +7,12 @@ namespace dragonfly {
 
 namespace {
 
-void forces(const LaneModels& m, const LaneStates& s, LaneForces& f, const WindField* wind, double time) {
+DRAGONFLY_KERNEL void forces(const LaneModels& m, const LaneStates& s, LaneForces& f, const WindField* wind,
+                              double time) {
     lanes::batch_forces<double>(m, s, f, wind, time);
 }
 
-void advance(const LaneModels& m, LaneStates& s, const LaneForces& f, double dt) {
+DRAGONFLY_KERNEL void advance(const LaneModels& m, LaneStates& s, const LaneForces& f, double dt) {
     lanes::batch_advance<double>(m, s, f, dt);
 }
 

@@ -9,11 +9,12 @@ namespace dragonfly {
 
 namespace {
 
-void forces(const LaneModels& m, const LaneStates& s, LaneForces& f, const WindField* wind, double time) {
+DRAGONFLY_KERNEL void forces(const LaneModels& m, const LaneStates& s, LaneForces& f, const WindField* wind,
+                              double time) {
     lanes::batch_forces<xsimd::batch<double, xsimd::sse2>>(m, s, f, wind, time);
 }
 
-void advance(const LaneModels& m, LaneStates& s, const LaneForces& f, double dt) {
+DRAGONFLY_KERNEL void advance(const LaneModels& m, LaneStates& s, const LaneForces& f, double dt) {
     lanes::batch_advance<xsimd::batch<double, xsimd::sse2>>(m, s, f, dt);
 }
 

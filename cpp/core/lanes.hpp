@@ -16,6 +16,17 @@
 #include <cmath>
 #include <cstddef>
 
+// On the two entry points of each batch_<arch>.cpp: every helper of the
+// kernels inlined into them. Out of line, each sine and cosine or force fit
+// was a call that waited for its own chain of dependent operations; inlined,
+// the processor overlaps the independent ones (the four angles' sines, the
+// four plates). The same operations in the same order: the same bits.
+#if defined(__GNUC__) || defined(__clang__)
+#define DRAGONFLY_KERNEL __attribute__((flatten))
+#else
+#define DRAGONFLY_KERNEL
+#endif
+
 namespace dragonfly {
 namespace lanes {
 

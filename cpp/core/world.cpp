@@ -244,24 +244,33 @@ struct World::Impl {
                                  (k % kStepsPerBlock == 0 && !d.plan.tracked.empty()));
     }
 
+    // Asks for what a unit's block reads of its dragonflies (avoid(), the
+    // first decisions, the lanes' packing), all at once: in a swarm larger
+    // than the caches each would otherwise miss one after the other, the
+    // pilots waiting on memory in turn. for_each() asks for the next unit's
+    // while the worker steps this one. (A hint: no effect on results.)
+    void prefetch_unit(const Unit& u) const {
+        for (int l = 0; l < u.count; ++l) {
+            const Dragonfly& d = flies[u.index[l]];
+            prefetch(&d.state, offsetof(DragonflyState, tethered));
+            prefetch(&d.pilot, sizeof(PilotState));
+            prefetch(&d.around, sizeof(Neighbours));
+            prefetch(&d.pilot_model, sizeof(PilotModel) + sizeof(bool));  // the optional's flag too
+            const Parameters& p = d.model.params;  // what avoidance() reads of them
+            for (const double* f : {&p.avoid_radius, &p.avoid_side_share, &p.avoid_hold_share, &p.hover_radius,
+                                    &p.reach_radius})
+                prefetch(f, sizeof(double));
+            if (d.pilot.target < static_cast<int>(d.plan.targets.size()))
+                prefetch(&d.plan.targets[d.pilot.target], sizeof(Target));
+        }
+    }
+
     // step_unit() of a batch. Its lanes stay packed from step to step: a
     // lane is unpacked into its dragonfly only when its pilot decides, the
     // observer looks at it, it leaves the envelope, or the block ends. In
     // between, the kernels turn it under the held controls, and a completed
     // beat is counted and read by the beat meter from the lanes.
     void step_batch(const Unit& u, long from, long to, bool decided, StepObserver* observer) {
-        // What the block's first decisions read, asked for at once: in a swarm
-        // larger than the caches each lane's would otherwise miss one after
-        // the other, the eight pilots waiting on memory in turn.
-        for (int l = 0; l < u.count; ++l) {
-            const Dragonfly& d = flies[u.index[l]];
-            prefetch(&d.state, offsetof(DragonflyState, tethered));
-            prefetch(&d.pilot, sizeof(PilotState));
-            prefetch(&d.around, sizeof(Neighbours));
-            if (d.pilot_model) prefetch(&*d.pilot_model, sizeof(PilotModel));
-            if (d.pilot.target < static_cast<int>(d.plan.targets.size()))
-                prefetch(&d.plan.targets[d.pilot.target], sizeof(Target));
-        }
         bool active[kBatchLanes] = {}, fresh[kBatchLanes] = {}, watched[kBatchLanes] = {};
         int flying = u.count;
         for (int l = 0; l < u.count; ++l) active[l] = fresh[l] = true;
@@ -414,7 +423,11 @@ struct World::Impl {
     void for_each(Job&& job) {
         const std::size_t n = units.size();
         if (threads == 1) {
-            for (std::size_t i = 0; i < n; ++i) job(units[i]);
+            if (n > 0) prefetch_unit(units[0]);
+            for (std::size_t i = 0; i < n; ++i) {
+                if (i + 1 < n) prefetch_unit(units[i + 1]);
+                job(units[i]);
+            }
             return;
         }
         const std::size_t t = static_cast<std::size_t>(threads);
@@ -424,11 +437,15 @@ struct World::Impl {
             shares[s].end = n * (s + 1) / t;
         }
         pool->run([&](int worker) {
+            bool first = true;
             for (std::size_t k = 0; k < t; ++k) {
                 Share& share = shares[(static_cast<std::size_t>(worker) + k) % t];
                 for (;;) {
                     const std::size_t i = share.next.fetch_add(1, std::memory_order_relaxed);
                     if (i >= share.end) break;
+                    if (first) prefetch_unit(units[i]);
+                    first = false;
+                    if (i + 1 < share.end) prefetch_unit(units[i + 1]);
                     job(units[i]);
                 }
             }
