@@ -381,8 +381,7 @@ Controls pilot_update(const PilotModel& model, const RoutePlan& plan, const Body
     for (std::size_t i = 0; i < most; ++i) {
         now.motion = beat_motion(pilot.meter, body, time);
         now.measured = pilot.meter.measured;
-        const Transition t = transition(model, plan, pilot, now);
-        pilot = t.pilot;
+        const PilotChanges t = change_modes(model, plan, pilot, now);
         events.insert(events.end(), t.events, t.events + t.event_count);
         steer_as = t.steer_as;
         if (!t.again) break;

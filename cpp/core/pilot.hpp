@@ -150,16 +150,26 @@ struct PilotState {
     BeatMeter meter;
 };
 
-// The mode changes due at an instant, as a pure function: the pilot after
-// them, the events they make, and which mode's laws act now.
-struct Transition {
+// What the mode changes due at an instant make besides the pilot's new
+// state: the events, and which mode's laws act now.
+struct PilotChanges {
     static constexpr int kMaxEvents = 4;
-    explicit Transition(const PilotState& before) : pilot(before) {}
-    PilotState pilot;
     int event_count = 0;
     PilotEvent events[kMaxEvents];  // the first event_count
     bool again = false;      // the new mode's own changes are due at once too
     PilotMode steer_as = PilotMode::Travel;  // whose laws act this instant
+};
+
+// The mode changes due at an instant, made to `pilot` in place: the form
+// pilot_update() takes every decision (copying the pilot out and back, the
+// pure form's way, stalled it on the state it had just written).
+PilotChanges change_modes(const PilotModel& model, const RoutePlan& plan, PilotState& pilot, const Situation& now);
+
+// The same as a pure function: the pilot after them, the events they make,
+// and which mode's laws act now.
+struct Transition : PilotChanges {
+    explicit Transition(const PilotState& before) : pilot(before) {}
+    PilotState pilot;
 };
 Transition transition(const PilotModel& model, const RoutePlan& plan, const PilotState& pilot, const Situation& now);
 

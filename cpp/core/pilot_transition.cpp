@@ -1,6 +1,7 @@
-// The pilot's mode changes (pilot.hpp): one pure function from the pilot's
-// state and what it knows now to the pilot after the changes due at this
-// instant, their events, and whose laws act.
+// The pilot's mode changes (pilot.hpp): from the pilot's state and what it
+// knows now to the pilot after the changes due at this instant, their
+// events, and whose laws act; made in place (change_modes) or as a pure
+// function (transition).
 #include "pilot.hpp"
 
 namespace dragonfly {
@@ -19,19 +20,20 @@ struct Change {
     const RoutePlan& plan;
     const Situation& now;
     const Neighbours& around;  // what the neighbours do (none: alone)
-    Transition& out;
+    PilotState& state;  // the pilot, changed in place
+    PilotChanges& out;
     bool keep_laws = false;  // the mode changed, but the old mode's laws act this instant
 
-    PilotState& pilot() { return out.pilot; }
-    const Target& target() const { return plan.targets[out.pilot.target]; }
+    PilotState& pilot() { return state; }
+    const Target& target() const { return plan.targets[state.target]; }
     const RouteItem& item() const { return plan.items[target().item]; }
     double distance() const { return glm::length(target().position - now.motion.position); }
     // The point this mode holds (moved away from the neighbours), and the distance to it.
-    HeldPoint held() const { return held_point(plan, out.pilot, out.pilot.mode, around, &model); }
+    HeldPoint held() const { return held_point(plan, state, state.mode, around, &model); }
     double held_distance(const HeldPoint& h) const { return glm::length(h.position - now.motion.position); }
 
     void emit(PilotEvent::Type type, const Vec3& at, int target = -1) {
-        out.events[out.event_count++] = {type, target < 0 ? out.pilot.target : target, now.time, at};
+        out.events[out.event_count++] = {type, target < 0 ? state.target : target, now.time, at};
     }
 
     // Prey (docs/steering.md, "Prey"): whether plan target `index` is a prey
@@ -41,7 +43,7 @@ struct Change {
                plan.targets[index].role == TargetRole::Control &&
                plan.items[plan.targets[index].item].kind == RouteKind::Prey;
     }
-    bool hunted(int index) const { return index <= out.pilot.hunted; }
+    bool hunted(int index) const { return index <= state.hunted; }
     bool sees(int index) const {
         return prey_in_view(model.prey_view, now.motion.position, now.angles.heading, plan.targets[index].position);
     }
@@ -50,7 +52,7 @@ struct Change {
     // A new segment from `from` towards the current target: the travel's
     // bookkeeping starts afresh.
     void new_segment(const Vec3& from) {
-        PilotState& p = out.pilot;
+        PilotState& p = state;
         p.segment_start = from;
         p.segment_remaining = 1.0;
         p.closest = 1e300;
@@ -63,7 +65,7 @@ struct Change {
     }
 
     void fly_back_to(int index) {
-        out.pilot.target = index;
+        state.target = index;
         new_segment(now.motion.position);
         enter(PilotMode::Travel);
     }
@@ -71,7 +73,7 @@ struct Change {
     // Caught or lost: done with this prey; back to the perch before it (a
     // sally), or on along the route.
     void end_hunt() {
-        PilotState& p = out.pilot;
+        PilotState& p = state;
         p.hunted = p.target;
         p.chasing = false;
         const int item = target().item;
@@ -88,18 +90,18 @@ struct Change {
     // Travelling to a prey target: done with it, on; not seen yet, watch
     // for it; chasing, caught within catch_radius or lost out of range.
     void hunt() {
-        const int prey = out.pilot.target;
+        const int prey = state.target;
         if (hunted(prey)) {
             next_target();
             return;
         }
-        if (!out.pilot.chasing) {
+        if (!state.chasing) {
             if (!sees(prey)) {
                 enter(PilotMode::Watch);
-                out.pilot.hold_point = now.motion.position;
+                state.hold_point = now.motion.position;
                 return;
             }
-            out.pilot.chasing = true;
+            state.chasing = true;
             emit(PilotEvent::Type::Seen, now.motion.position);
         }
         const double d = distance();
@@ -113,20 +115,20 @@ struct Change {
     }
 
     void watch() {
-        if (!sees(out.pilot.target)) return;
-        out.pilot.chasing = true;
+        if (!sees(state.target)) return;
+        state.chasing = true;
         emit(PilotEvent::Type::Seen, now.motion.position);
         enter(PilotMode::Travel);
         out.again = true;
     }
 
     void enter(PilotMode mode) {
-        out.pilot.mode = mode;
-        out.pilot.mode_start = now.time;
+        state.mode = mode;
+        state.mode_start = now.time;
     }
 
     void next_target() {
-        PilotState& p = out.pilot;
+        PilotState& p = state;
         new_segment(plan.targets[p.target].position);
         ++p.target;
         p.mode_start = now.time;
@@ -142,7 +144,7 @@ struct Change {
         emit(PilotEvent::Type::Skipped, now.body->position);
         // Skipping a perch's approach point skips the perch too.
         if (target().role == TargetRole::PerchSub) {
-            ++out.pilot.target;
+            ++state.target;
             emit(PilotEvent::Type::Skipped, now.body->position);
         }
         next_target();
@@ -152,7 +154,7 @@ struct Change {
     // hanging perch, crept past a perch): another attempt from Travel towards
     // `retry_target`, or the point skipped once the attempts are used up.
     void another_attempt(int retry_target) {
-        PilotState& p = out.pilot;
+        PilotState& p = state;
         ++p.passes;
         p.heading_frozen = false;
         if (p.passes >= model.attempt_limit) {
@@ -186,7 +188,7 @@ struct Change {
     // then the other, never add up to one. After a pass, the next one counts
     // only once it has closed in again by reach_radius.
     bool missed(double distance) {
-        PilotState& p = out.pilot;
+        PilotState& p = state;
         p.turned += now.last_heading_rate * now.dt;
         if (std::fabs(p.turned) >= kTwoPi) {
             p.turned = 0.0;
@@ -217,15 +219,15 @@ struct Change {
 
     // The perch a perch-bound dragonfly comes down on (prone) or creeps to (hanging).
     void perch_approach(PerchStyle style) {
-        out.pilot.mode = style == PerchStyle::Prone ? PilotMode::Descend : PilotMode::Creep;
-        out.pilot.descend_height = now.motion.position.z;
-        out.pilot.creep_point = now.motion.position;
+        state.mode = style == PerchStyle::Prone ? PilotMode::Descend : PilotMode::Creep;
+        state.descend_height = now.motion.position.z;
+        state.creep_point = now.motion.position;
     }
 
     // Whether the current target, a perch (or the perch `ahead` targets on,
     // 1 from its approach point), is free for this dragonfly using it so.
     bool perch_free(PerchUse use, double since, int ahead = 0) const {
-        const Vec3& perch = plan.targets[out.pilot.target + ahead].position;
+        const Vec3& perch = plan.targets[state.target + ahead].position;
         return dragonfly::perch_free(around.queue, perch, model.perch_share_radius, use, since);
     }
 
@@ -238,7 +240,7 @@ struct Change {
         out_side.z = 0.0;
         const double length = glm::length(out_side);
         const Vec3 out_from_perch = length > kNoDirection ? out_side / length : Vec3(1, 0, 0);
-        out.pilot.wait_offset = model.perch_approach_distance * out_from_perch;
+        state.wait_offset = model.perch_approach_distance * out_from_perch;
         enter(PilotMode::Wait);
         emit(PilotEvent::Type::WaitStart, now.motion.position);
     }
@@ -259,9 +261,9 @@ struct Change {
     // closer than that). A point a crowd it has joined holds counts as come to
     // at once.
     void travel() {
-        if (is_prey(out.pilot.target)) {
+        if (is_prey(state.target)) {
             hunt();
-            out.again = out.pilot.mode != PilotMode::Travel || !is_prey(out.pilot.target);
+            out.again = state.mode != PilotMode::Travel || !is_prey(state.target);
             return;
         }
         // To the point itself (attempts count on it), or where the wings have
@@ -274,7 +276,7 @@ struct Change {
             around.displaced ? glm::length(around.moved(point) - now.motion.position) : straight;
         const double reach =
             around.displaced ? model.reach_radius + glm::length(around.displacement) : model.reach_radius;
-        const bool crowded = around.crowded_target == out.pilot.target;
+        const bool crowded = around.crowded_target == state.target;
         const Target& t = target();
         const RouteItem& it = item();
         const bool control = t.role == TargetRole::Control;
@@ -286,7 +288,7 @@ struct Change {
             enter(PilotMode::Approach);
         } else if (control && it.kind == RouteKind::Perch && distance < model.perch_approach_distance) {
             begin_landing(it.style);
-            out.pilot.mode_start = now.time;
+            state.mode_start = now.time;
         } else if (t.role == TargetRole::PerchSub && distance < model.hover_radius &&
                    !perch_free(PerchUse::Waiting, now.time, 1)) {
             // Its perch is taken: it waits from inside the braking sphere of
@@ -300,32 +302,32 @@ struct Change {
             const bool to_perch = t.role == TargetRole::PerchSub;
             const PerchStyle style = it.style;
             next_target();
-            if (to_perch && out.pilot.mode == PilotMode::Travel) begin_landing(style);
-        } else if (missed(straight) && out.pilot.passes >= model.attempt_limit) {
+            if (to_perch && state.mode == PilotMode::Travel) begin_landing(style);
+        } else if (missed(straight) && state.passes >= model.attempt_limit) {
             skip();
         }
         // Travel on to a new target acts at once; any other mode takes its own changes first.
-        out.again = out.pilot.mode != PilotMode::Travel;
+        out.again = state.mode != PilotMode::Travel;
     }
 
     void brake() {
         const HeldPoint point = held();
         const double distance = held_distance(point);
-        if (distance < model.reach_radius && !out.pilot.reached_current) {
-            out.pilot.reached_current = true;
+        if (distance < model.reach_radius && !state.reached_current) {
+            state.reached_current = true;
             emit(PilotEvent::Type::Reached, now.motion.position);
         }
         if (distance < model.reach_radius && still(model.hover_settle_speed, point.velocity)) {
             enter(PilotMode::Hover);  // the hold goes on unchanged: no further change due now
             emit(PilotEvent::Type::HoverStart, now.motion.position);
         } else if (distance > model.overshoot_radius) {
-            another_attempt(out.pilot.target);
+            another_attempt(state.target);
             out.again = true;
         }
     }
 
     void hover() {
-        if (now.time - out.pilot.mode_start >= item().duration.value_or(0.0)) {
+        if (now.time - state.mode_start >= item().duration.value_or(0.0)) {
             emit(PilotEvent::Type::HoverEnd, now.motion.position);
             next_target();
             out.again = true;
@@ -341,7 +343,7 @@ struct Change {
             begin_landing(PerchStyle::Hanging);
             out.again = true;
         } else if (distance > model.overshoot_radius) {
-            another_attempt(out.pilot.target);
+            another_attempt(state.target);
             out.again = true;
         }
     }
@@ -349,7 +351,7 @@ struct Change {
     // Landing, it gives way to a claim that comes first (two that began
     // landing within one snapshot of each other: the later one waits).
     bool give_way() {
-        if (perch_free(PerchUse::Landing, out.pilot.mode_start)) return false;
+        if (perch_free(PerchUse::Landing, state.mode_start)) return false;
         start_waiting();
         out.again = true;
         return true;
@@ -377,11 +379,11 @@ struct Change {
         // How far the perch still lies ahead along the way in, from its
         // approach point (not along the heading: a dragonfly that waited for
         // the perch may still be turning to face it).
-        const Vec3 way = perch - plan.targets[out.pilot.target - 1].position;
+        const Vec3 way = perch - plan.targets[state.target - 1].position;
         const double way_length = std::sqrt(way.x * way.x + way.y * way.y);
         const double ahead = ((perch.x - at.x) * way.x + (perch.y - at.y) * way.y) / way_length;
-        if (out.pilot.heading_frozen && ahead < -model.perch_grip_radius) {  // crept past it
-            another_attempt(out.pilot.target - 1);  // round again, over the approach point in front
+        if (state.heading_frozen && ahead < -model.perch_grip_radius) {  // crept past it
+            another_attempt(state.target - 1);  // round again, over the approach point in front
             out.again = true;
         }
     }
@@ -390,15 +392,15 @@ struct Change {
     // where it waits: sinking onto a prone perch, creeping in to a hanging
     // one, turned to face it.
     void wait() {
-        if (!perch_free(PerchUse::Waiting, out.pilot.mode_start)) return;
+        if (!perch_free(PerchUse::Waiting, state.mode_start)) return;
         emit(PilotEvent::Type::WaitEnd, now.motion.position);
         const PerchStyle style = item().style;
         perch_approach(style);
-        out.pilot.mode_start = now.time;
+        state.mode_start = now.time;
         if (style == PerchStyle::Hanging) {
             const Vec3 to = target().position - now.motion.position;
-            out.pilot.hold_heading = fast::atan2(to.y, to.x);
-            out.pilot.heading_frozen = true;
+            state.hold_heading = fast::atan2(to.y, to.x);
+            state.heading_frozen = true;
         }
         out.again = true;
     }
@@ -406,7 +408,7 @@ struct Change {
     // The start delay over: it flies its route from where it held.
     void delay() {
         if (now.time < plan.start_time) return;
-        PilotState& p = out.pilot;
+        PilotState& p = state;
         p.segment_start = now.body->position;
         p.heading_frozen = false;
         enter(PilotMode::Travel);
@@ -415,16 +417,16 @@ struct Change {
 
     void perched() {
         // Prey next, in view: off after it at once (a sally), whatever the stay.
-        const int next = out.pilot.target + 1;
+        const int next = state.target + 1;
         if (is_prey(next) && !hunted(next) && sees(next)) {
-            out.pilot.chasing = true;
+            state.chasing = true;
             emit(PilotEvent::Type::Seen, now.motion.position, next);
             enter(PilotMode::TakeOff);
             keep_laws = true;
             return;
         }
         const std::optional<double>& stay = item().duration;
-        if (stay && now.time - out.pilot.mode_start >= *stay) {
+        if (stay && now.time - state.mode_start >= *stay) {
             enter(PilotMode::TakeOff);
             keep_laws = true;  // the wings start spinning up from the next step
         }
@@ -438,26 +440,27 @@ struct Change {
                            std::fabs(d.frequency - model.cruise_frequency) < kTrimTolerance;
         if (!ready) return;
         emit(PilotEvent::Type::TookOff, now.body->position);
-        out.pilot.left_perch = target().position;
-        out.pilot.has_left_perch = true;
-        reset_meter(out.pilot.meter, *now.body, d, now.time);
+        state.left_perch = target().position;
+        state.has_left_perch = true;
+        reset_meter(state.meter, *now.body, d, now.time);
         next_target();
-        if (out.pilot.mode == PilotMode::Finished)
-            out.pilot.hold_point = now.body->position + Vec3(0, 0, model.perch_approach_distance);
+        if (state.mode == PilotMode::Finished)
+            state.hold_point = now.body->position + Vec3(0, 0, model.perch_approach_distance);
         out.again = true;
     }
 };
 
 }  // namespace
 
-Transition transition(const PilotModel& model, const RoutePlan& plan, const PilotState& pilot, const Situation& now) {
-    Transition out(pilot);
-    Change c{model, plan, now, now.around ? *now.around : kAlone, out, false};
+PilotChanges change_modes(const PilotModel& model, const RoutePlan& plan, PilotState& pilot, const Situation& now) {
+    PilotChanges out;
+    const PilotMode before = pilot.mode;
+    Change c{model, plan, now, now.around ? *now.around : kAlone, pilot, out, false};
     // Clear of the perch it took off from: it no longer has it.
     if (pilot.has_left_perch &&
         glm::length(now.motion.position - pilot.left_perch) >= model.perch_approach_distance)
-        out.pilot.has_left_perch = false;
-    switch (pilot.mode) {
+        pilot.has_left_perch = false;
+    switch (before) {
         case PilotMode::Travel: c.travel(); break;
         case PilotMode::Brake: c.brake(); break;
         case PilotMode::Hover: c.hover(); break;
@@ -471,7 +474,13 @@ Transition transition(const PilotModel& model, const RoutePlan& plan, const Pilo
         case PilotMode::Watch: c.watch(); break;
         case PilotMode::Finished: break;
     }
-    out.steer_as = c.keep_laws ? pilot.mode : out.pilot.mode;
+    out.steer_as = c.keep_laws ? before : pilot.mode;
+    return out;
+}
+
+Transition transition(const PilotModel& model, const RoutePlan& plan, const PilotState& pilot, const Situation& now) {
+    Transition out(pilot);
+    static_cast<PilotChanges&>(out) = change_modes(model, plan, out.pilot, now);
     return out;
 }
 
