@@ -1,6 +1,8 @@
 #include "recorder.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "scene.hpp"
 
@@ -69,15 +71,25 @@ bool Recorder::falls_by(const Track& track, double t) const {
 // A sample falls in (t_{step-1}, t_step], or in the next step's interval
 // (which needs this step as its `previous`): most steps at a frame rate well
 // below the step rate have neither, and take nothing.
-bool Recorder::wants(std::size_t i, long step) const {
-    const Track& track = tracks_[i];
+bool Recorder::wants(const Track& track, long step) const {
     return falls_by(track, step * dt_) || falls_by(track, (step + 1) * dt_);
+}
+
+// wants() is false up to the step before the next sample's and true from
+// there on: the scan starts a few steps below where t/dt puts that step (so
+// never above it, whatever the rounding) and finds it by wants() itself.
+long Recorder::next_wanted(std::size_t i, long step) const {
+    const Track& track = tracks_[i];
+    if (track.next_sample >= rec_.samples) return std::numeric_limits<long>::max();
+    long s = std::max(step, static_cast<long>(std::floor(rec_.time[track.next_sample] / dt_)) - 3);
+    while (!wants(track, s)) ++s;
+    return s;
 }
 
 void Recorder::observe(std::size_t i, long step, const DragonflyState& state, const ForceEvaluation& forces,
                        FlightMode mode) {
-    if (!wants(i, step)) return;
     Track& track = tracks_[i];
+    if (!wants(track, step)) return;
     const double t_now = step * dt_;
     const Snapshot now = take(state, forces, mode);
     // Every sample that falls in (t_{step-1}, t_step].

@@ -50,9 +50,10 @@ public:
     virtual ~StepObserver() = default;
     virtual void observe(std::size_t dragonfly, long step, const DragonflyState& state,
                          const ForceEvaluation& forces, FlightMode mode) = 0;
-    // Whether observe() would use this step of this dragonfly: a world may
-    // skip the steps it would not (a batch then leaves the lane packed).
-    virtual bool wants(std::size_t /*dragonfly*/, long /*step*/) const { return true; }
+    // The first step from `step` on whose observe() this dragonfly's would
+    // use, as things stand (observing it may move the next one on): a world
+    // may skip the steps before it (a batch then leaves the lane packed).
+    virtual long next_wanted(std::size_t /*dragonfly*/, long step) const { return step; }
 };
 
 class Recorder : public StepObserver {
@@ -65,7 +66,7 @@ public:
 
     void observe(std::size_t dragonfly, long step, const DragonflyState& state, const ForceEvaluation& forces,
                  FlightMode mode) override;
-    bool wants(std::size_t dragonfly, long step) const override;
+    long next_wanted(std::size_t dragonfly, long step) const override;
 
     Recording& recording() { return rec_; }
 
@@ -84,6 +85,7 @@ private:
     };
 
     bool falls_by(const Track& track, double t) const;  // its next sample is at or before t
+    bool wants(const Track& track, long step) const;    // observe() would use this step
     static Snapshot take(const DragonflyState& s, const ForceEvaluation& f, FlightMode mode);
     void write(std::size_t dragonfly, std::size_t sample, const Snapshot& a, const Snapshot& b, double w);
     template <typename Real>

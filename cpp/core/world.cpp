@@ -1,9 +1,11 @@
 #include "world.hpp"
 
+#include <limits>
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <deque>
@@ -59,10 +61,11 @@ private:
     std::deque<DragonflyModel> models_;  // one dt per scene: the parameters are the key
 };
 
-// Asks for the cache lines of [p, p + bytes) (a hint; no effect on results).
+// Asks for the cache lines [p, p + bytes) lies on (a hint; no effect on results).
 void prefetch(const void* p, std::size_t bytes) {
-    const char* c = static_cast<const char*>(p);
-    for (std::size_t at = 0; at < bytes; at += 64) __builtin_prefetch(c + at);
+    const std::uintptr_t first = reinterpret_cast<std::uintptr_t>(p) & ~std::uintptr_t{63};
+    const std::uintptr_t last = reinterpret_cast<std::uintptr_t>(p) + bytes;  // (one past)
+    for (std::uintptr_t at = first; at < last; at += 64) __builtin_prefetch(reinterpret_cast<const void*>(at));
 }
 
 }  // namespace
@@ -272,8 +275,13 @@ struct World::Impl {
     // beat is counted and read by the beat meter from the lanes.
     void step_batch(const Unit& u, long from, long to, bool decided, StepObserver* observer) {
         bool active[kBatchLanes] = {}, fresh[kBatchLanes] = {}, watched[kBatchLanes] = {};
+        long wanted[kBatchLanes];  // the next step the observer wants of each lane (decide() saw `from`'s)
         int flying = u.count;
-        for (int l = 0; l < u.count; ++l) active[l] = fresh[l] = true;
+        for (int l = 0; l < u.count; ++l) {
+            active[l] = fresh[l] = true;
+            wanted[l] = observer ? observer->next_wanted(u.index[l], decided ? from + 1 : from)
+                                 : std::numeric_limits<long>::max();
+        }
         LaneStates in;
         LaneForces out;
         for (int l = 0; l < kBatchLanes; ++l) {
@@ -289,7 +297,7 @@ struct World::Impl {
                     if (!active[l]) continue;
                     Dragonfly& d = flies[u.index[l]];
                     const bool decides = steers(d, k);
-                    watched[l] = observer && observer->wants(u.index[l], k);
+                    watched[l] = wanted[l] == k;
                     if ((decides || watched[l]) && !fresh[l]) unpack_lane_state(in, l, d.state);
                     fresh[l] = fresh[l] || decides || watched[l];
                     if (decides) {
@@ -304,6 +312,7 @@ struct World::Impl {
                     Dragonfly& d = flies[u.index[l]];
                     unpack_lane(out, l, d.eval);
                     observer->observe(u.index[l], k, d.state, d.eval, mode(u.index[l]));
+                    wanted[l] = observer->next_wanted(u.index[l], k + 1);
                 }
             }
             kernels.advance(*u.models, in, out, dt);

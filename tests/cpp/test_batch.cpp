@@ -207,9 +207,9 @@ Scene mixed_scene() {
     return s;
 }
 
-// Sees every step (StepObserver::wants() as it comes: true), so a batch
-// unpacks every lane at every step for it: each step's position, angular
-// velocity and beats.
+// Sees every step (StepObserver::next_wanted() as it comes: the step asked
+// about), so a batch unpacks every lane at every step for it: each step's
+// position, angular velocity and beats.
 struct EveryStep : StepObserver {
     explicit EveryStep(std::size_t n) : by_dragonfly(n) {}
     std::vector<std::vector<double>> by_dragonfly;  // each its own: the worker threads observe at once
