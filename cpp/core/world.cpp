@@ -24,17 +24,21 @@ namespace dragonfly {
 
 namespace {
 
+// A dragonfly of the world. Its models are the world's (ModelCache): shared
+// by every dragonfly of the same parameters, they stay in the cache, and a
+// swarm's per-dragonfly memory is what changes (in a swarm larger than the
+// caches each block reads it from memory).
 struct Dragonfly {
-    DragonflyModel model;
-    RoutePlan plan;
-    DragonflyState state;
-    ForceEvaluation eval;
-    std::optional<PilotModel> pilot_model;  // a pilot flies the route, if there is one
+    const DragonflyModel* model = nullptr;
+    const PilotModel* pilot_model = nullptr;  // a pilot flies the route, if there is one
     PilotState pilot;
     Neighbours around;  // what the others do to its pilot, as of the last snapshot
-    std::vector<PilotEvent> events;
     long decision_steps = 1;  // the pilot decides every this many steps (control_rate)
     long left_envelope = -1;  // the step after which its state left the envelope (envelope.hpp), or -1
+    RoutePlan plan;
+    DragonflyState state;  // (what a block reads of it, up to `tethered`, follows the above in memory)
+    ForceEvaluation eval;
+    std::vector<PilotEvent> events;
 };
 
 // What a worker steps at a time: one dragonfly, or a batch of up to
@@ -56,9 +60,21 @@ public:
         models_.push_back(DragonflyModel::build(params, dt));
         return models_.back();
     }
+    // The pilot of these parameters in this world's air and among its obstacles.
+    const PilotModel& pilot(const Parameters& params, const WindField& air, const ObstacleGrid& obstacles) {
+        for (const auto& [key, p] : pilots_)
+            if (std::memcmp(&key, &params, sizeof params) == 0) return p;
+        PilotModel p = PilotModel::build(params);
+        p.in_wind = !air.still();
+        p.air = &air;
+        if (!obstacles.empty()) p.obstacles = &obstacles;
+        pilots_.emplace_back(params, p);
+        return pilots_.back().second;
+    }
 
 private:
     std::deque<DragonflyModel> models_;  // one dt per scene: the parameters are the key
+    std::deque<std::pair<Parameters, PilotModel>> pilots_;
 };
 
 // Asks for the cache lines [p, p + bytes) lies on (a hint; no effect on results).
@@ -74,6 +90,7 @@ struct World::Impl {
     std::vector<DragonflySetup> setups;
     std::vector<MovingTarget> tracks;  // the scene's moving targets, which plans follow
     ObstacleGrid obstacles;            // the scene's; the pilots steer clear of it
+    ModelCache models;  // the dragonflies' (each points into it)
     std::vector<Dragonfly> flies;
     WindField wind;  // the scene's air; still, the aerodynamics skips it
     double dt;
@@ -137,7 +154,7 @@ struct World::Impl {
             if (!d.pilot_model) continue;
             const Snapshot& now = snapshots[current];
             const Avoidance a =
-                avoidance(grid, now.positions, now.route_points, static_cast<int>(u.index[l]), d.model.params);
+                avoidance(grid, now.positions, now.route_points, static_cast<int>(u.index[l]), d.model->params);
             d.around.push = a.push;
             d.around.displacement = a.displacement;
             d.around.displaced = a.displacement != Vec3(0.0);
@@ -194,7 +211,7 @@ struct World::Impl {
     void decide(std::size_t i, long k, StepObserver* observer) {
         Dragonfly& d = flies[i];
         steer(i, k);
-        evaluate_forces(d.model, d.state, d.eval, wind.still() ? nullptr : &wind, k * dt);
+        evaluate_forces(*d.model, d.state, d.eval, wind.still() ? nullptr : &wind, k * dt);
         if (observer) observer->observe(i, k, d.state, d.eval, mode(i));
     }
 
@@ -223,7 +240,7 @@ struct World::Impl {
             Dragonfly& d = flies[u.index[0]];
             for (long k = from; k < to; ++k) {
                 if (k > from || !decided) decide(u.index[0], k, observer);
-                advance(d.model, d.state, d.eval, dt);
+                advance(*d.model, d.state, d.eval, dt);
                 if (!inside_envelope(d.state)) {
                     d.left_envelope = k;
                     any_left.store(true, std::memory_order_relaxed);
@@ -255,17 +272,23 @@ struct World::Impl {
     void prefetch_unit(const Unit& u) const {
         for (int l = 0; l < u.count; ++l) {
             const Dragonfly& d = flies[u.index[l]];
-            prefetch(&d.state, offsetof(DragonflyState, tethered));
-            prefetch(&d.pilot, sizeof(PilotState));
-            prefetch(&d.around, sizeof(Neighbours));
-            prefetch(&d.pilot_model, sizeof(PilotModel) + sizeof(bool));  // the optional's flag too
-            const Parameters& p = d.model.params;  // what avoidance() reads of them
-            for (const double* f : {&p.avoid_radius, &p.avoid_side_share, &p.avoid_hold_share, &p.hover_radius,
-                                    &p.reach_radius})
-                prefetch(f, sizeof(double));
+            // Its pilot, neighbours, plan and the state's flight part, one run of memory.
+            const char* start = reinterpret_cast<const char*>(&d);
+            prefetch(start, static_cast<std::size_t>(reinterpret_cast<const char*>(&d.state.tethered) - start));
+            prefetch(&d.eval, sizeof(ForceEvaluation));  // written at the block's end
             if (d.pilot.target < static_cast<int>(d.plan.targets.size()))
                 prefetch(&d.plan.targets[d.pilot.target], sizeof(Target));
         }
+    }
+
+    // The first step from k on at which steers(d, .) holds: k itself, or the
+    // pilot's next decision (a plan follows its moving targets only at a
+    // block's first step, and a block ends at the next block's); never
+    // without a pilot. (One division a decision, not one a step.)
+    long next_steer(const Dragonfly& d, long k) const {
+        if (!d.pilot_model) return std::numeric_limits<long>::max();
+        if (steers(d, k)) return k;
+        return (k / d.decision_steps + 1) * d.decision_steps;
     }
 
     // step_unit() of a batch. Its lanes stay packed from step to step: a
@@ -275,12 +298,15 @@ struct World::Impl {
     // beat is counted and read by the beat meter from the lanes.
     void step_batch(const Unit& u, long from, long to, bool decided, StepObserver* observer) {
         bool active[kBatchLanes] = {}, fresh[kBatchLanes] = {}, watched[kBatchLanes] = {};
-        long wanted[kBatchLanes];  // the next step the observer wants of each lane (decide() saw `from`'s)
+        // Of each lane, the next step its pilot acts at and the next the
+        // observer wants (World::decide() took and showed `from`'s).
+        long acts[kBatchLanes], wanted[kBatchLanes];
         int flying = u.count;
+        const long first = decided ? from + 1 : from;
         for (int l = 0; l < u.count; ++l) {
             active[l] = fresh[l] = true;
-            wanted[l] = observer ? observer->next_wanted(u.index[l], decided ? from + 1 : from)
-                                 : std::numeric_limits<long>::max();
+            acts[l] = next_steer(flies[u.index[l]], first);
+            wanted[l] = observer ? observer->next_wanted(u.index[l], first) : std::numeric_limits<long>::max();
         }
         LaneStates in;
         LaneForces out;
@@ -296,13 +322,14 @@ struct World::Impl {
                 for (int l = 0; l < u.count; ++l) {
                     if (!active[l]) continue;
                     Dragonfly& d = flies[u.index[l]];
-                    const bool decides = steers(d, k);
+                    const bool decides = acts[l] == k;
                     watched[l] = wanted[l] == k;
                     if ((decides || watched[l]) && !fresh[l]) unpack_lane_state(in, l, d.state);
                     fresh[l] = fresh[l] || decides || watched[l];
                     if (decides) {
                         steer(u.index[l], k);
                         pack_lane(in, l, d.state);
+                        acts[l] = next_steer(d, k + 1);
                     }
                 }
                 kernels.forces(*u.models, in, out, wind.still() ? nullptr : &wind, k * dt);
@@ -361,7 +388,7 @@ struct World::Impl {
             if (batch.count >= 2) {
                 std::shared_ptr<LaneModels> lanes(new LaneModels());  // zeroed, padding too: compared below
                 for (int l = 0; l < kBatchLanes; ++l)
-                    fill_lane_model(*lanes, l, flies[batch.index[l < batch.count ? l : 0]].model);
+                    fill_lane_model(*lanes, l, *flies[batch.index[l < batch.count ? l : 0]].model);
                 for (const auto& seen : distinct)
                     if (std::memcmp(seen.get(), lanes.get(), sizeof(LaneModels)) == 0) {
                         batch.models = seen;
@@ -382,7 +409,7 @@ struct World::Impl {
         };
         batch.count = 0;
         for (std::size_t i = 0; i < flies.size(); ++i) {
-            if (kernels.forces && batchable(flies[i].model)) {
+            if (kernels.forces && batchable(*flies[i].model)) {
                 batch.index[batch.count++] = i;
                 if (batch.count == kBatchLanes) close();
             } else {
@@ -475,14 +502,13 @@ World::World(const Scene& scene, int threads) : impl_(new Impl) {
     w.obstacles = scene.obstacles;
     const std::size_t n = w.setups.size();
     w.flies.resize(n);
-    ModelCache models;
     StartCache starts;
     std::size_t planned = 0;
     for (std::size_t i = 0; i < n; ++i) {
         const DragonflySetup& s = w.setups[i];
         Dragonfly& d = w.flies[i];
         const Parameters params = s.parameters();
-        d.model = models.build(params, w.dt);
+        d.model = &w.models.build(params, w.dt);
         // Each dragonfly draws from its own stream of the scene's seed.
         Random rng(scene.seed, i);
         try {
@@ -503,17 +529,14 @@ World::World(const Scene& scene, int threads) : impl_(new Impl) {
         // worth a trim of its own).
         const WindField start_air = WindField::constant(w.wind.velocity(s.position, 0.0));
         const double airspeed = glm::length(start_air.still() ? s.velocity : s.velocity - start_air.mean());
-        d.state.drive = initial_drive(d.model, airspeed);
+        d.state.drive = initial_drive(*d.model, airspeed);
         d.state.tethered = s.tethered;
         // A piloted dragonfly starts in the trim of where it is (at rest
         // hovering in the hover gait, flying in the trim of its velocity);
         // every one with its wake settled.
-        starts.start(d.model, d.state, !s.route.empty(), start_air.still() ? nullptr : &start_air);
+        starts.start(*d.model, d.state, !s.route.empty(), start_air.still() ? nullptr : &start_air);
         if (!s.route.empty()) {
-            d.pilot_model = PilotModel::build(params);
-            d.pilot_model->in_wind = !w.wind.still();
-            d.pilot_model->air = &w.wind;
-            if (!w.obstacles.empty()) d.pilot_model->obstacles = &w.obstacles;
+            d.pilot_model = &w.models.pilot(params, w.wind, w.obstacles);
             d.state.body.angles = angles_from_attitude(d.state.body.attitude);
             d.pilot = pilot_start(d.plan, d.state.body, d.state.drive, d.events);
             d.decision_steps = std::max(1L, std::lround(1.0 / (params.control_rate * w.dt)));
