@@ -333,10 +333,16 @@ Vec3 attitude_error(const DragonflyState& s) {
 
 // Each beat's mean of `measure` (a Vec3 or a double), over `beats` beats of a
 // hovering dragonfly steered by the inner loop to a reference held still.
+// On a gimbal (`gimbal`), the centre of mass is held where it started and
+// the body turns freely about it, as on a rig that pivots at the centre of
+// mass: whatever force holds it there has no moment about it, so the
+// rotation is the free body's, without the sideways slip a bank makes.
 template <class T, class Measure>
-std::vector<T> steered_hover(DragonflyState s, const DragonflyModel& m, int beats, Measure measure) {
+std::vector<T> steered_hover(DragonflyState s, const DragonflyModel& m, int beats, Measure measure,
+                             bool gimbal = false) {
     Controls c = holding_controls();
     const int per_beat = steps_per_beat(s);
+    const Vec3 centre = s.body.position;
     std::vector<T> out;
     ForceEvaluation e;
     for (int b = 0; b < beats; ++b) {
@@ -346,6 +352,7 @@ std::vector<T> steered_hover(DragonflyState s, const DragonflyModel& m, int beat
             evaluate_forces(m, s, e);
             sum += measure(s);
             advance(m, s, e, kDt);
+            if (gimbal) s.body.position = centre, s.body.velocity = Vec3(0.0);
         }
         out.push_back(sum / double(per_beat));
     }
@@ -388,6 +395,35 @@ TEST(InnerLoop, KnownFailureRollCommandDoesNotYetSettleWithin10Beats) {
                 peak, bank[12] + 10.0, settled);
     EXPECT_GT(settled, 10) << "the roll step settles now: make this EXPECT_LE(settled, 10)";
     EXPECT_LT(peak, 9.0);
+}
+
+// Known failure, kept strict, on a gimbal: with the slip taken away (the
+// centre of mass held, the body free to turn about it) the same 10 deg step
+// is the inner loop's alone. Measured: within 1 deg of the reference from
+// beat 4, then past it to a peak of 12.1 deg at beat 11 (the integral wound
+// up over the rise, which the soft roll gains make slow), and within 1 deg
+// again from beat 18 on; so the slip is not all that keeps the free step
+// from settling in 10 beats. When the first check fails, it settles: turn it round.
+TEST(InnerLoop, KnownFailureRollCommandOnAGimbalSettlesOnlyFromBeat18) {
+    const DragonflyModel m = DragonflyModel::build(dynamic_parameters(false), kDt);
+    DragonflyState s = started(m, 0.0);
+    s.body.angles.bank = radians(10.0);
+    const std::vector<double> bank = steered_hover<double>(
+        s, m, 30, [](const DragonflyState& q) { return degrees(angles_from_attitude(q.body.attitude).bank) - 10.0; },
+        true);
+    int reached = 0;
+    while (reached < 30 && std::fabs(bank[reached]) >= 1.0) ++reached;
+    double peak = -1e9;
+    int peak_beat = 0;
+    for (int b = 0; b < 30; ++b)
+        if (bank[b] + 10.0 > peak) peak = bank[b] + 10.0, peak_beat = b;
+    const int settled = settled_from(bank, 1.0);
+    std::printf("roll step of 10 deg on a gimbal: within 1 deg at beat %d, peak %.2f deg at beat %d, settled from "
+                "beat %d\n", reached, peak, peak_beat, settled);
+    EXPECT_GT(settled, 10) << "the roll step settles now: make this EXPECT_LE(settled, 10)";
+    EXPECT_LE(settled, 20);  // measured 18
+    EXPECT_LE(reached, 5);   // measured 4
+    EXPECT_LT(peak, 12.5);   // measured 12.1
 }
 
 class InnerLoopImpulse : public ::testing::TestWithParam<int> {};
