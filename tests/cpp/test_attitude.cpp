@@ -553,3 +553,38 @@ TEST(TrimWithMoments, TheSameStartWhetherFoundOrRemembered) {
     for (int w = 0; w < kWingCount; ++w) EXPECT_EQ(a.filtered_thrust[w], b.filtered_thrust[w]);
     EXPECT_EQ(a.authority.allocation, b.authority.allocation);
 }
+
+// Known failure, kept strict: why the loop is soft about roll. The loop's
+// model of the body is the held authority and damping (measure_authority:
+// the beat-mean moment of an asymmetry, and of turning at 1 rad/s, the body
+// held): a held amplitude difference u should hold the free body at the
+// rate -D^-1 A u. On a gimbal (the slip taken away), with no loop, the body
+// rolls at 2.1 rad/s for u = 0.05 against the 5.7 that predicts (0.37 of it;
+// yawing, 0.24), its beat-mean moment nil all the same: flying free, the
+// wings damp the body some 2.7 times more than turning held at a steady rate
+// says (the rocking within the beat meets the damping as it varies along the
+// stroke). When this fails, the model predicts the free body: see whether
+// the roll steps settle.
+TEST(InnerLoop, KnownFailureHeldAuthorityPredictsTheFreeRollRateOnlyToAThird) {
+    const DragonflyModel m = DragonflyModel::build(dynamic_parameters(false), kDt);
+    DragonflyState s = started(m, 0.0);
+    const AttitudeAuthority& a = s.authority;
+    const double u = 0.05;  // amplitude difference, left more
+    const Vec3 predicted = -(glm::inverse(a.damping) * (a.moment[0] * u));
+    apply_asymmetry(s.asymmetry, u, s.pitch_trim, 0.0);
+    for (WingAsymmetry& r : s.asymmetry_rate) r = WingAsymmetry{};
+    const int per_beat = steps_per_beat(s);
+    const Vec3 centre = s.body.position;
+    ForceEvaluation e;
+    Vec3 rate(0.0);
+    for (int k = 0; k < 5 * per_beat; ++k) {  // no controls: the asymmetry holds, no loop acts
+        evaluate_forces(m, s, e);
+        if (k >= per_beat) rate += e.angular_velocity / double(4 * per_beat);  // beats 1 to 4
+        advance(m, s, e, kDt);
+        s.body.position = centre, s.body.velocity = Vec3(0.0);  // the gimbal
+    }
+    std::printf("amplitude difference 0.05 on a gimbal: roll rate %.2f rad/s (predicted %.2f), yaw %.2f (%.2f)\n",
+                rate.x, predicted.x, rate.z, predicted.z);
+    EXPECT_LT(rate.x / predicted.x, 0.45) << "the held model predicts the free roll rate now: see the roll steps";
+    EXPECT_GT(rate.x / predicted.x, 0.30);  // measured 0.37
+}
