@@ -1,8 +1,33 @@
 #include "worker_pool.hpp"
 
+#include <chrono>
 #include <system_error>
 
 namespace dragonfly {
+
+namespace {
+
+// The spin before sleeping: up to 50 us (a scheduler's wake-up latency,
+// which it saves; a small share of a block), the clock read every 64 pauses.
+constexpr std::chrono::microseconds kSpin{50};
+
+inline void relax() {
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#endif
+}
+
+// Spins until done() or kSpin has passed.
+template <typename Done>
+void spin(Done&& done) {
+    const auto until = std::chrono::steady_clock::now() + kSpin;
+    for (int i = 1; !done(); ++i) {
+        relax();
+        if (i % 64 == 0 && std::chrono::steady_clock::now() >= until) return;
+    }
+}
+
+}  // namespace
 
 WorkerPool::WorkerPool(int workers, const ThreadStarter& start) : workers_(1) {
     const int wanted = workers < 1 ? 1 : workers;
@@ -38,31 +63,35 @@ void WorkerPool::run(const std::function<void(int)>& job) {
     {
         std::lock_guard<std::mutex> lock(mutex_);
         job_ = &job;
-        pending_ = workers_ - 1;
-        ++generation_;
+        pending_.store(workers_ - 1, std::memory_order_relaxed);
+        generation_.fetch_add(1, std::memory_order_release);  // publishes job_ to the spinning workers
     }
     start_.notify_all();
     job(0);
+    spin([this] { return pending_.load(std::memory_order_acquire) == 0; });
     std::unique_lock<std::mutex> lock(mutex_);
-    done_.wait(lock, [this] { return pending_ == 0; });
+    done_.wait(lock, [this] { return pending_.load(std::memory_order_acquire) == 0; });
     job_ = nullptr;
 }
 
 void WorkerPool::loop(int worker) {
     unsigned long seen = 0;
     for (;;) {
+        spin([&] { return generation_.load(std::memory_order_acquire) != seen; });
         const std::function<void(int)>* job;
         {
             std::unique_lock<std::mutex> lock(mutex_);
-            start_.wait(lock, [&] { return stop_ || generation_ != seen; });
+            start_.wait(lock, [&] { return stop_ || generation_.load(std::memory_order_relaxed) != seen; });
             if (stop_) return;
-            seen = generation_;
+            seen = generation_.load(std::memory_order_relaxed);
             job = job_;
         }
         (*job)(worker);
-        {
-            std::lock_guard<std::mutex> lock(mutex_);
-            if (--pending_ == 0) done_.notify_one();
+        // The last one out wakes run(), which may be asleep or about to be:
+        // taking the mutex after the count reaches nothing orders the two.
+        if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
+            { std::lock_guard<std::mutex> lock(mutex_); }
+            done_.notify_one();
         }
     }
 }

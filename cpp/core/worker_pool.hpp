@@ -1,9 +1,14 @@
 // A fixed set of worker threads that run one job on every worker and wait
 // for all of them: the simulation's parallel step over dragonflies. Job
 // dispatch costs a few microseconds; the simulation dispatches once per
-// synchronisation block of many integration steps.
+// synchronisation block of many integration steps. A worker waiting for the
+// next job, and run() waiting for the workers, first spin for a while
+// (50 us) before they sleep: a thread woken from sleep is back only after the
+// scheduler's latency, which the blocks of a swarm (a millisecond or two)
+// would otherwise pay twice each.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <functional>
 #include <mutex>
@@ -40,8 +45,8 @@ private:
     std::mutex mutex_;
     std::condition_variable start_, done_;
     const std::function<void(int)>* job_ = nullptr;
-    unsigned long generation_ = 0;
-    int pending_ = 0;
+    std::atomic<unsigned long> generation_{0};  // changed (under the mutex) for each job
+    std::atomic<int> pending_{0};               // workers yet to finish this job
     bool stop_ = false;
 };
 

@@ -3,6 +3,7 @@
 // that stops when its state leaves the physical envelope, defined
 // arithmetic for absurd inputs, and a seeded fuzz of the scene reader whose
 // every outcome is a one-line SceneError or a finite recording.
+#include <chrono>
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -77,6 +78,28 @@ TEST(WorkerPool, RunsWithTheThreadsItCouldStartAndNeverHangs) {
         std::vector<std::atomic<int>> ran(8);
         for (int round = 0; round < 50; ++round) pool.run([&](int w) { ran[w]++; });
         for (int w = 0; w < 8; ++w) EXPECT_EQ(ran[w].load(), w < allowed + 1 ? 50 : 0) << allowed << " " << w;
+    }
+}
+
+// The workers spin a while for the next job before they sleep, and run()
+// for the last worker before it sleeps: jobs that follow each other at once
+// (the spin), after pauses longer than the spin (the workers asleep), and
+// jobs whose other workers take longer than it (run() asleep) each run
+// exactly once on every worker, and what a job wrote is seen after run().
+TEST(WorkerPool, EveryJobRunsOnceOnEveryWorkerWhetherTheyWaitedSpinningOrAsleep) {
+    WorkerPool pool(3);
+    ASSERT_EQ(pool.size(), 3);
+    std::vector<long> done(3, 0);  // plain longs: run() must order the workers' writes before its return
+    long expected = 0;
+    for (int round = 0; round < 5000; ++round) {
+        const bool slow = round % 500 == 250;
+        pool.run([&](int w) {
+            if (slow && w > 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+            done[w] += round;
+        });
+        expected += round;
+        if (round % 500 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        for (int w = 0; w < 3; ++w) ASSERT_EQ(done[w], expected) << "round " << round << ", worker " << w;
     }
 }
 
