@@ -189,6 +189,34 @@ void retrim_pitch(const DragonflyModel& model, DragonflyState& state) {
     allocate(model.params, a);
 }
 
+namespace {
+
+// The body's mean angular velocity (body frame) over the second of two beats
+// on a gimbal: let go at the state with no controls (its asymmetries held),
+// the centre of mass carried on at the state's velocity and the air turning
+// with the body (its velocity held in the body frame: no sideslip), the body
+// free to turn about the centre of mass.
+Vec3 gimbal_rate(const DragonflyModel& model, const DragonflyState& state) {
+    DragonflyState probe = state;
+    probe.controls.reset();
+    probe.tethered = false;
+    ForceEvaluation eval;
+    const double dt = model.dt;
+    const int steps = std::max(1, static_cast<int>(std::lround(1.0 / (state.drive.frequency * dt))));
+    const Vec3 along = glm::transpose(glm::mat3_cast(state.body.attitude)) * state.body.velocity;
+    Vec3 sum(0.0);
+    for (int k = 0; k < 2 * steps; ++k) {
+        evaluate_forces(model, probe, eval);
+        if (k >= steps) sum += eval.angular_velocity;
+        advance(model, probe, eval, dt);
+        probe.body.position = state.body.position + state.body.velocity * ((k + 1) * dt);
+        probe.body.velocity = glm::mat3_cast(probe.body.attitude) * along;
+    }
+    return sum / double(steps);
+}
+
+}  // namespace
+
 AttitudeAuthority measure_authority(const DragonflyModel& model, const DragonflyState& state) {
     AttitudeAuthority a;
     // amplitude difference, rad of flap, of stroke plane, of feathering
@@ -227,6 +255,34 @@ AttitudeAuthority measure_authority(const DragonflyModel& model, const Dragonfly
         }
         a.damping[c] = 0.5 * (moment[0] - moment[1]);
     }
+    // The roll of the left-right channels as the free body feels it. Held
+    // still, an amplitude difference rolls the body by its moment; flying
+    // free it holds the body at only 0.37 of the roll rate that moment gives
+    // against the held damping (test_attitude.cpp): the rocking within the
+    // beat meets the damping as it varies along the stroke. The loop's model
+    // is the body turning against the held damping, so each channel's roll
+    // is the moment that holds, against that damping, the rate the channel
+    // holds on a gimbal. Rolling, the body is damped within 1.5 ms (|D| / I
+    // about 685 1/s), so the gimbal's second beat has the steady rate; its
+    // pitch and yaw (|D| / I of 14 and 22 1/s: three and two beats) are
+    // still on their way there, so those rows stay as held. (The sideslip's moment stays as held
+    // too: its roll measured on the gimbal, two cruising zigzags tumbled;
+    // docs/model.md.)
+    const double gimbal_steps[3] = {0.01, radians(0.5), radians(0.5)};  // amplitude, stroke plane, feathering
+    const int channels[3] = {0, 2, 3};
+    DragonflyState gimbal = state;
+    for (int i = 0; i < 3; ++i) {
+        const int c = channels[i];
+        Vec3 rate[2];
+        for (int k = 0; k < 2; ++k) {
+            const double d = (k == 0 ? 1.0 : -1.0) * gimbal_steps[i];
+            set_asymmetry(gimbal, c == 0 ? d : 0.0, state.pitch_trim, c == 2 ? d : 0.0, c == 3 ? d : 0.0);
+            rate[k] = gimbal_rate(model, gimbal);
+        }
+        const double roll = -(a.damping * ((rate[0] - rate[1]) / (2.0 * gimbal_steps[i]))).x;
+        (c < 3 ? a.moment[c] : a.feather).x = roll;
+    }
+    allocate(model.params, a);
     return a;
 }
 

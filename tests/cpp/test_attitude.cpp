@@ -369,18 +369,13 @@ int settled_from(const std::vector<double>& v, double band) {
 }  // namespace
 
 // Known failure, kept strict (as pytest's xfail(strict=True)): the issue asks
-// that a roll command settle within 10 beats. In hover with no outer loop a
-// 10 deg bank tilts the lift and the body slips sideways, ever faster; the
-// loop cancels the sideslip's rolling moment (15 mm x W per m/s, measured at
-// the trim), yet it is soft about roll: an amplitude difference held still
-// rolls the body by 53 mm x W per unit, flying free (its rocking meeting the
-// wings' damping along the stroke) by only 19.5, so its gains are a third
-// of their design. Measured: the bank peaks at 8.2 deg in beat 5 and sinks
-// to 5.2 deg by beat 12, the amplitude difference at 0.16 of its 0.2. (The
-// authority measured flying free reaches the band by beat 3 and holds it to
-// beat 11, when the sideslip of 0.35 m/s saturates the amplitude difference;
-// two behaviour tests then fail: docs/model.md.) When this test fails, the
-// roll step settles: turn it round.
+// that a roll command settle within 10 beats. On a gimbal it does (below);
+// flying free in a hover with no outer loop it cannot: a 10 deg bank tilts
+// the lift, the body slips sideways ever faster, and the slip's moment,
+// which the loop cancels as measured at the trim, pulls the bank about.
+// Measured: the bank peaks at 12.4 deg and is at 9.0 deg at beat 12, outside
+// the band of 1 deg at beats past 10. When this test fails, the roll step
+// settles: turn it round.
 TEST(InnerLoop, KnownFailureRollCommandDoesNotYetSettleWithin10Beats) {
     const DragonflyModel m = DragonflyModel::build(dynamic_parameters(false), kDt);
     DragonflyState s = started(m, 0.0);
@@ -394,36 +389,31 @@ TEST(InnerLoop, KnownFailureRollCommandDoesNotYetSettleWithin10Beats) {
     std::printf("roll step of 10 deg: peak beat-mean bank %.2f deg, bank at beat 12 %.2f deg, settled from beat %d\n",
                 peak, bank[12] + 10.0, settled);
     EXPECT_GT(settled, 10) << "the roll step settles now: make this EXPECT_LE(settled, 10)";
-    EXPECT_LT(peak, 9.0);
+    EXPECT_LT(peak, 13.0);  // measured 12.4
 }
 
-// Known failure, kept strict, on a gimbal: with the slip taken away (the
-// centre of mass held, the body free to turn about it) the same 10 deg step
-// is the inner loop's alone. Measured: within 1 deg of the reference from
-// beat 4, then past it to a peak of 12.1 deg at beat 11 (the integral wound
-// up over the rise, which the soft roll gains make slow), and within 1 deg
-// again from beat 18 on; so the slip is not all that keeps the free step
-// from settling in 10 beats. When the first check fails, it settles: turn it round.
-TEST(InnerLoop, KnownFailureRollCommandOnAGimbalSettlesOnlyFromBeat18) {
+// On a gimbal (the centre of mass held, the body free to turn about it) the
+// slip is taken away and the 10 deg step is the inner loop's alone: it
+// settles within 10 beats. Measured: past the reference to 12.3 deg at beat
+// 3, within 1 deg of it from beat 5 on. (With the roll the wings give held
+// still, before the loop took the roll they give flying free: within 1 deg
+// at beat 4, past it to 12.1 deg at beat 11, settled only from beat 18.)
+TEST(InnerLoop, RollCommandOnAGimbalSettlesWithin10Beats) {
     const DragonflyModel m = DragonflyModel::build(dynamic_parameters(false), kDt);
     DragonflyState s = started(m, 0.0);
     s.body.angles.bank = radians(10.0);
     const std::vector<double> bank = steered_hover<double>(
         s, m, 30, [](const DragonflyState& q) { return degrees(angles_from_attitude(q.body.attitude).bank) - 10.0; },
         true);
-    int reached = 0;
-    while (reached < 30 && std::fabs(bank[reached]) >= 1.0) ++reached;
     double peak = -1e9;
     int peak_beat = 0;
     for (int b = 0; b < 30; ++b)
         if (bank[b] + 10.0 > peak) peak = bank[b] + 10.0, peak_beat = b;
     const int settled = settled_from(bank, 1.0);
-    std::printf("roll step of 10 deg on a gimbal: within 1 deg at beat %d, peak %.2f deg at beat %d, settled from "
-                "beat %d\n", reached, peak, peak_beat, settled);
-    EXPECT_GT(settled, 10) << "the roll step settles now: make this EXPECT_LE(settled, 10)";
-    EXPECT_LE(settled, 20);  // measured 18
-    EXPECT_LE(reached, 5);   // measured 4
-    EXPECT_LT(peak, 12.5);   // measured 12.1
+    std::printf("roll step of 10 deg on a gimbal: peak %.2f deg at beat %d, within 1 deg from beat %d\n", peak,
+                peak_beat, settled);
+    EXPECT_LE(settled, 10);  // measured 5
+    EXPECT_LT(peak, 12.8);   // measured 12.3
 }
 
 class InnerLoopImpulse : public ::testing::TestWithParam<int> {};
@@ -554,23 +544,30 @@ TEST(TrimWithMoments, TheSameStartWhetherFoundOrRemembered) {
     EXPECT_EQ(a.authority.allocation, b.authority.allocation);
 }
 
-// Known failure, kept strict: why the loop is soft about roll. The loop's
-// model of the body is the held authority and damping (measure_authority:
-// the beat-mean moment of an asymmetry, and of turning at 1 rad/s, the body
-// held): a held amplitude difference u should hold the free body at the
-// rate -D^-1 A u. On a gimbal (the slip taken away), with no loop, the body
-// rolls at 2.1 rad/s for u = 0.05 against the 5.7 that predicts (0.37 of it;
-// yawing, 0.24), its beat-mean moment nil all the same: flying free, the
-// wings damp the body some 2.7 times more than turning held at a steady rate
-// says (the rocking within the beat meets the damping as it varies along the
-// stroke). When this fails, the model predicts the free body: see whether
-// the roll steps settle.
-TEST(InnerLoop, KnownFailureHeldAuthorityPredictsTheFreeRollRateOnlyToAThird) {
+// Why the loop takes the wings' roll as the free body feels it
+// (measure_authority): held still, an amplitude difference u rolls the body
+// by a beat-mean moment A u, which should hold the free body at the rate
+// -D^-1 A u against the held damping D. On a gimbal, with no loop, it holds
+// only 0.37 of that (2.15 rad/s for u = 0.05 against 5.74; yawing 1.00
+// against 3.57): flying free the wings damp the body some 2.7 times more than
+// turning held at a steady rate says. The loop's own authority (the roll
+// measured on the gimbal at u = 0.01) predicts the free rate at u = 0.05 to
+// within 4 % (2.22 rad/s).
+TEST(InnerLoop, FlyingFreeTheWingsRollTheBodyAtAThirdOfTheHeldPrediction) {
     const DragonflyModel m = DragonflyModel::build(dynamic_parameters(false), kDt);
     DragonflyState s = started(m, 0.0);
     const AttitudeAuthority& a = s.authority;
     const double u = 0.05;  // amplitude difference, left more
-    const Vec3 predicted = -(glm::inverse(a.damping) * (a.moment[0] * u));
+    // The held moment of +-u, here: the body held still at the trim.
+    Vec3 held[2];
+    for (int k = 0; k < 2; ++k) {
+        DragonflyState probe = s;
+        apply_asymmetry(probe.asymmetry, k == 0 ? u : -u, s.pitch_trim, 0.0);
+        for (WingAsymmetry& r : probe.asymmetry_rate) r = WingAsymmetry{};
+        held[k] = beat_mean(m, probe).moment;
+    }
+    const Vec3 from_held = -(glm::inverse(a.damping) * (0.5 * (held[0] - held[1])));
+    const Vec3 from_loop = -(glm::inverse(a.damping) * (a.moment[0] * u));
     apply_asymmetry(s.asymmetry, u, s.pitch_trim, 0.0);
     for (WingAsymmetry& r : s.asymmetry_rate) r = WingAsymmetry{};
     const int per_beat = steps_per_beat(s);
@@ -583,8 +580,12 @@ TEST(InnerLoop, KnownFailureHeldAuthorityPredictsTheFreeRollRateOnlyToAThird) {
         advance(m, s, e, kDt);
         s.body.position = centre, s.body.velocity = Vec3(0.0);  // the gimbal
     }
-    std::printf("amplitude difference 0.05 on a gimbal: roll rate %.2f rad/s (predicted %.2f), yaw %.2f (%.2f)\n",
-                rate.x, predicted.x, rate.z, predicted.z);
-    EXPECT_LT(rate.x / predicted.x, 0.45) << "the held model predicts the free roll rate now: see the roll steps";
-    EXPECT_GT(rate.x / predicted.x, 0.30);  // measured 0.37
+    const Mat3& I = m.inertia.rest;
+    std::printf("the wings' damping |D| / I: roll %.0f, pitch %.0f, yaw %.0f 1/s\n", -a.damping[0][0] / I[0][0],
+                -a.damping[1][1] / I[1][1], -a.damping[2][2] / I[2][2]);
+    std::printf("amplitude difference 0.05 on a gimbal: roll %.2f rad/s (held moment predicts %.2f, the loop's "
+                "authority %.2f), yaw %.2f (%.2f)\n", rate.x, from_held.x, from_loop.x, rate.z, from_held.z);
+    EXPECT_GT(rate.x / from_held.x, 0.30);  // measured 0.37
+    EXPECT_LT(rate.x / from_held.x, 0.45);
+    EXPECT_NEAR(rate.x / from_loop.x, 1.0, 0.06);  // measured 0.97
 }

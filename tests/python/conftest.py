@@ -50,21 +50,17 @@ _scene._core.parse_scene = _BASE
 # rolls back and forth with its sideslip, and can tumble.
 DYNAMIC_KNOWN_FAILURES = {
     "test_course_of_five_points_reached_in_order_within_the_limits":
-        ("dynamic, measured: every point reached in order, but the body pitch reaches 18.0 deg (limit 10 deg; "
-         "rocking within the beat about a reference held at the limit on the climb) and the bank 53.1 deg "
+        ("dynamic, measured: every point reached in order, but the body pitch reaches 17.0 deg (limit 10 deg; "
+         "rocking within the beat about a reference held at the limit on the climb) and the bank 49.3 deg "
          "(limit 24 deg)"),
     "test_banking_matters_on_a_fast_turning_course":
         ("dynamic, measured: the banked dragonfly reaches the first two points of the fast zigzag, then slips and "
          "tumbles in the next turn and falls"),
     "test_ten_dragonflies_on_one_shared_route_keep_apart_and_all_finish":
-        "dynamic, measured: six of the ten skip points (the closest two 5.9 cm apart)",
+        ("dynamic, measured: five of the ten roll over and fall, skipping points (the closest two 12.0 cm "
+         "apart)"),
     "test_six_dragonflies_on_crossing_routes_finish_or_report_skips":
-        ("dynamic, measured: dragonfly 1 rolls over swerving in the crowd and falls 11 m (with the pilot "
-         "deciding at every step, too: it skipped both points falling, which the test did not look for then)"),
-    "test_a_later_arrival_waits_for_the_perch_then_lands[hanging]":
-        ("dynamic, measured: the body rolls +-50 deg from the start, on its way to the perch; with control_rate "
-         "1000 Hz the first of the three rolls over at 1.8 s and falls (at 2 kHz and above, each step too, it "
-         "happens not to)"),
+        "dynamic, measured: one rolls over swerving in the crowd and falls 10.7 m, skipping both its points",
 }
 
 
