@@ -265,9 +265,9 @@ AttitudeAuthority measure_authority(const DragonflyModel& model, const Dragonfly
     // holds on a gimbal. Rolling, the body is damped within 1.5 ms (|D| / I
     // about 685 1/s), so the gimbal's second beat has the steady rate; its
     // pitch and yaw (|D| / I of 14 and 22 1/s: three and two beats) are
-    // still on their way there, so those rows stay as held. (The sideslip's moment stays as held
-    // too: its roll measured on the gimbal, two cruising zigzags tumbled;
-    // docs/model.md.)
+    // still on their way there, so those rows stay as held. (The sideslip's
+    // moment stays as held too: with its roll measured on the gimbal a
+    // cruising zigzag tumbled; docs/model.md has what else was tried.)
     const double gimbal_steps[3] = {0.01, radians(0.5), radians(0.5)};  // amplitude, stroke plane, feathering
     const int channels[3] = {0, 2, 3};
     DragonflyState gimbal = state;

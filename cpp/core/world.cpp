@@ -1,6 +1,5 @@
 #include "world.hpp"
 
-#include <limits>
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -9,7 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <deque>
-#include <optional>
+#include <limits>
 #include <thread>
 
 #include "avoidance.hpp"
