@@ -234,7 +234,6 @@ AttitudeAuthority measure_authority(const DragonflyModel& model, const Dragonfly
         if (c < 3) a.moment[c] = column;
         else a.feather = column;
     }
-    allocate(model.params, a);
     // The sideslip's moment: held at the trim moving +-0.1 m/s sideways.
     constexpr double kSlip = 0.1;  // m/s
     set_asymmetry(probe, 0.0, state.pitch_trim, 0.0);
