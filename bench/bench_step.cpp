@@ -185,6 +185,16 @@ BENCHMARK(BM_Swarm)->ArgsProduct({{1}, {1}, {0, 1}})->ArgsProduct({{100}, {2}, {
     ->ArgsProduct({{1000}, {1, 2}, {0, 1}})->ArgsProduct({{10000}, {2}, {0, 1}})
     ->UseRealTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 
+// The swarm with the attitude from torques (the dynamic model): each
+// dragonfly's rigid body, its four wings each posed with its own asymmetry,
+// the inner loop every step.
+void BM_Dynamic(benchmark::State& bench) {
+    std::vector<DragonflySetup> setups = swarm(static_cast<int>(bench.range(0)));
+    for (DragonflySetup& s : setups) s.overrides.push_back({"attitude_model", 1.0});
+    run_scene(bench, setups);
+}
+BENCHMARK(BM_Dynamic)->ArgsProduct({{1, 100}, {1}, {0, 1}})->UseRealTime()->Iterations(1)->Unit(benchmark::kMillisecond);
+
 // The start of a World of N piloted dragonflies at rest, each with its own
 // heading (so that none shares another's trim): models, trims, settled wakes.
 void BM_Start(benchmark::State& bench) {

@@ -26,14 +26,15 @@ for name, b in rows.items():
         ns = b["ns_per_dragonfly_step"] * 1e9
         print(f"batch kernels alone, {arch[name.split('/')[1]]:>7}: {ns:.0f} ns per dragonfly-step "
               f"({step['cpu_time'] / ns:.2f} x faster than one step alone)")
-# BM_Run, BM_Swarm and BM_Gusts /N/T/S: S = 0 each dragonfly stepped alone, 1 the batched step.
+# BM_Run, BM_Swarm, BM_Gusts and BM_Dynamic /N/T/S: S = 0 each dragonfly stepped alone, 1 the batched step.
 pairs = {}
 for name, b in rows.items():
-    if name.startswith(("BM_Run/", "BM_Swarm/", "BM_Gusts/")):
+    if name.startswith(("BM_Run/", "BM_Swarm/", "BM_Gusts/", "BM_Dynamic/")):
         kind, n, threads, batched = name.split("/")[0:4]
         pairs.setdefault((kind, int(n), int(threads)), {})[batched] = b
 for (kind, n, threads), p in sorted(pairs.items()):
-    what = {"BM_Run": "free flight", "BM_Swarm": "flying routes", "BM_Gusts": "flying routes in gusts"}[kind]
+    what = {"BM_Run": "free flight", "BM_Swarm": "flying routes", "BM_Gusts": "flying routes in gusts",
+            "BM_Dynamic": "flying routes, dynamic attitude"}[kind]
     for batched, label in (("0", "alone  "), ("1", "batched")):
         if batched in p:
             b = p[batched]

@@ -11,7 +11,40 @@
 
 namespace dragonfly {
 
-bool batchable(const DragonflyModel& model) { return model.attitude == AttitudeModel::Kinematic; }
+namespace {
+
+bool same(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }  // bit for bit
+
+bool same(const FourierSeries& a, const FourierSeries& b) {
+    bool equal = same(a.mean(), b.mean());
+    for (int n = 0; n < kMaxHarmonics; ++n)
+        equal = equal && same(a.cosine_part(n), b.cosine_part(n)) && same(a.sine_part(n), b.sine_part(n));
+    return equal;
+}
+
+// The right wing is the left one's mirror image: its side and its root's y
+// negated, every other field the same (the dynamic kernel poses it from the
+// left's model).
+bool mirrors(const WingModel& left, const WingModel& right) {
+    bool equal = same(-left.side, right.side) && left.hind == right.hind && same(left.root.x, right.root.x) &&
+                 same(-left.root.y, right.root.y) && same(left.root.z, right.root.z) &&
+                 same(left.span, right.span) && same(left.area, right.area) && same(left.chord, right.chord) &&
+                 same(left.point_radius, right.point_radius);
+    for (int g = 0; g < kGaitCount; ++g)
+        equal = equal && same(left.phase_offset[g], right.phase_offset[g]) &&
+                same(left.stroke_plane_offset[g], right.stroke_plane_offset[g]) &&
+                same(left.flap[g], right.flap[g]) && same(left.feather[g], right.feather[g]);
+    for (int i = 0; i < kBlendSamples; ++i) equal = equal && same(left.flap_half_range[i], right.flap_half_range[i]);
+    return equal;
+}
+
+}  // namespace
+
+bool batchable(const DragonflyModel& model) {
+    return model.attitude == AttitudeModel::Kinematic ||
+           (mirrors(model.wings[kForeLeft], model.wings[kForeRight]) &&
+            mirrors(model.wings[kHindLeft], model.wings[kHindRight]));
+}
 
 void fill_lane_model(LaneModels& m, int lane, const DragonflyModel& model) {
     const Parameters& p = model.params;
@@ -47,6 +80,15 @@ void fill_lane_model(LaneModels& m, int lane, const DragonflyModel& model) {
     m.thrust_blend[lane] = model.thrust_blend;
     m.frequency_min[lane] = p.frequency_min;
     m.frequency_max[lane] = p.frequency_max;
+    const BodyInertia& in = model.inertia;
+    for (int pair = 0; pair < 2; ++pair) m.chord[pair][lane] = model.wings[pair == 0 ? kForeLeft : kHindLeft].chord;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) m.body_inertia[i][j][lane] = in.body[i][j];
+    m.wing_mass[lane] = in.wing_mass;
+    for (int w = 0; w < kWingCount; ++w) {
+        m.mass_radius[w][lane] = in.mass_radius[w];
+        for (int k = 0; k < 3; ++k) m.rest_mass_point[w][k][lane] = in.rest_mass_point[w][k];
+    }
 }
 
 void pack_lane(LaneStates& s, int lane, const DragonflyState& state) {
@@ -86,6 +128,32 @@ void pack_lane(LaneStates& s, int lane, const DragonflyState& state) {
     s.moves[lane] = !state.tethered && !c.grip ? 1.0 : 0.0;
     s.controlled[lane] = state.controls ? 1.0 : 0.0;
     s.wrapped[lane] = 0.0;
+}
+
+void pack_rigid_lane(LaneStates& s, int lane, const DragonflyState& state) {
+    for (int w = 0; w < kWingCount; ++w) {
+        const WingAsymmetry* a[2] = {&state.asymmetry[w], &state.asymmetry_rate[w]};
+        double(*into[2])[4][kBatchLanes] = {&s.asymmetry[w], &s.asymmetry_rate[w]};
+        for (int k = 0; k < 2; ++k) {
+            (*into[k])[0][lane] = a[k]->amplitude;
+            (*into[k])[1][lane] = a[k]->flap_mean;
+            (*into[k])[2][lane] = a[k]->stroke_plane;
+            (*into[k])[3][lane] = a[k]->feather_mean;
+        }
+    }
+    for (int k = 0; k < 3; ++k) s.angular_momentum[k][lane] = state.angular_momentum[k];
+    s.held[lane] = state.tethered || (state.controls && state.controls->grip) ? 1.0 : 0.0;
+}
+
+void unpack_rigid_lane(const LaneForces& f, int lane, ForceEvaluation& out) {
+    for (int w = 0; w < kWingCount; ++w)
+        out.angles[w] = {f.wing_angles[w][0][lane], f.wing_angles[w][1][lane], f.wing_angles[w][2][lane]};
+    for (int k = 0; k < 3; ++k) {
+        out.moment[k] = f.moment[k][lane];
+        out.wing_momentum[k] = f.wing_momentum[k][lane];
+    }
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) out.inertia[i][j] = f.inertia[i][j][lane];
 }
 
 void pack_lane_forces(LaneForces& f, int lane, const ForceEvaluation& forces) {

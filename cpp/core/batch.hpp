@@ -6,13 +6,16 @@
 // (lanes.hpp), compiled once per instruction set (batch_<arch>.cpp) and
 // picked at run time.
 //
-// What is batched: the kinematic attitude's force evaluation (eq. 1 to 7,
-// both gaits and their blend, any force fit per lane, the wind at each
-// wing's P: the gusts summed over the lanes, the local winds lane by lane)
-// and advance() for
-// the kinematic attitude. A world steps the pilots and the observers per
-// dragonfly, unpacking a lane only when one of them needs it (world.cpp,
-// step_batch); dragonflies in the dynamic attitude take the scalar step.
+// What is batched: the force evaluation (eq. 1 to 7, both gaits and their
+// blend, any force fit per lane, the wind at each wing's P: the gusts
+// summed over the lanes, the local winds lane by lane) of both attitude
+// models, and advance() for the kinematic attitude. In the dynamic
+// attitude the kernel also poses each wing with its own asymmetry and
+// finds the body's angular velocity from its angular momentum and the
+// moment of the wing forces (batch_dynamic.hpp); its advance() (the rigid
+// body and the inner loop) stays per dragonfly. A world steps the pilots
+// and the observers per dragonfly, unpacking a lane only when one of them
+// needs it (world.cpp, step_batch). A batch is of one attitude model.
 // Each lane's result is the scalar step's, bit for bit.
 #pragma once
 
@@ -45,6 +48,14 @@ struct alignas(64) LaneModels {
     double rho[kBatchLanes], cfh[kBatchLanes], induced_power_factor[kBatchLanes];
     double mass[kBatchLanes], gravity[kBatchLanes], thrust_blend[kBatchLanes];
     double frequency_min[kBatchLanes], frequency_max[kBatchLanes];
+    // The dynamic attitude's (inertia.hpp; the kinematic kernels do not read
+    // them): each pair's mean chord, the body's inertia ([column][row]), the
+    // wings' mass points.
+    double chord[2][kBatchLanes];
+    double body_inertia[3][3][kBatchLanes];
+    double wing_mass[kBatchLanes];
+    double mass_radius[kWingCount][kBatchLanes];
+    double rest_mass_point[kWingCount][3][kBatchLanes];
 };
 
 // What the kernels read and write of each lane's state, [field][lane].
@@ -69,6 +80,14 @@ struct alignas(64) LaneStates {
     double rate_attitude[3][kBatchLanes];
     double amplitude_min[kBatchLanes], pitch_limit[kBatchLanes], bank_limit[kBatchLanes];
     double moves[kBatchLanes], controlled[kBatchLanes], wrapped[kBatchLanes];
+    // The dynamic attitude's (pack_rigid_lane): each wing's asymmetry and
+    // its rate (amplitude, flap mean, stroke plane, feather mean), the
+    // angular momentum (world frame), and whether the body is held
+    // (tethered or gripping: it turns at its own angular velocity).
+    double asymmetry[kWingCount][4][kBatchLanes];
+    double asymmetry_rate[kWingCount][4][kBatchLanes];
+    double angular_momentum[3][kBatchLanes];
+    double held[kBatchLanes];
 };
 
 // The force evaluation of each lane (the kinematic fields of
@@ -84,17 +103,26 @@ struct alignas(64) LaneForces {
     // not the kernels': the world copies it from the lanes' state, which
     // advance() then moves on to the next step's).
     double angular_velocity[3][kBatchLanes];
+    // The dynamic attitude's: the moment about the centre of mass (world
+    // frame), each wing's angles, the inertia at this pose ([column][row])
+    // and the wings' own angular momentum (body frame). Its kernel writes
+    // angular_velocity itself (from the angular momentum).
+    double moment[3][kBatchLanes];
+    double wing_angles[kWingCount][3][kBatchLanes];
+    double inertia[3][3][kBatchLanes];
+    double wing_momentum[3][kBatchLanes];
 };
 
 // evaluate_forces() of a kinematic dragonfly, for every lane, in `wind` at
 // `time` (none, or still: still air); advance() under those forces (the
-// kinematic attitude), in place.
+// kinematic attitude), in place; evaluate_forces() of a dynamic dragonfly.
 using BatchForcesKernel = void (*)(const LaneModels&, const LaneStates&, LaneForces&, const WindField* wind,
                                    double time);
 using BatchAdvanceKernel = void (*)(const LaneModels&, LaneStates&, const LaneForces&, double dt);
 struct BatchKernels {
     BatchForcesKernel forces = nullptr;
     BatchAdvanceKernel advance = nullptr;
+    BatchForcesKernel dynamic_forces = nullptr;
 };
 
 // The instruction sets a batch runs on. Scalar: the same kernels with T =
@@ -115,13 +143,20 @@ BatchKernels batch_kernels(BatchArch arch);  // none for Off
 // Filling a batch: lane `lane` from one dragonfly. A lane no dragonfly
 // fills copies lane 0 (fill_lane_model / pack_lane with the first), so
 // that it computes something finite; its results are never read.
-bool batchable(const DragonflyModel& model);  // the kinematic attitude
+// Whether a model's dragonflies batch: every kinematic one, and a dynamic
+// one whose right wings are its left wings' mirror images (as
+// DragonflyModel::build makes them).
+bool batchable(const DragonflyModel& model);
 void fill_lane_model(LaneModels& lanes, int lane, const DragonflyModel& model);
 void pack_lane(LaneStates& lanes, int lane, const DragonflyState& state);
 void unpack_lane(const LaneForces& lanes, int lane, ForceEvaluation& out);
 // The state's angular velocity, which the forces were just evaluated at, into
 // LaneForces::angular_velocity (before advance() moves it on).
 void keep_angular_velocity(const LaneStates& states, LaneForces& forces);
+// The dynamic attitude's part of a lane (after pack_lane), and of its
+// force evaluation (after unpack_lane).
+void pack_rigid_lane(LaneStates& lanes, int lane, const DragonflyState& state);
+void unpack_rigid_lane(const LaneForces& lanes, int lane, ForceEvaluation& out);
 // What advance() reads of a decision taken before (World::decide()).
 void pack_lane_forces(LaneForces& lanes, int lane, const ForceEvaluation& forces);
 // advance()'s result into the lane's state.

@@ -10,7 +10,7 @@
 #endif
 #include "lanes_simd.hpp"
 #include "batch_advance.hpp"
-#include "batch_forces.hpp"
+#include "batch_dynamic.hpp"
 
 namespace dragonfly {
 
@@ -25,8 +25,13 @@ DRAGONFLY_KERNEL void advance(const LaneModels& m, LaneStates& s, const LaneForc
     lanes::batch_advance<xsimd::batch<double, xsimd::avx512f>>(m, s, f, dt);
 }
 
+DRAGONFLY_KERNEL void dynamic_forces(const LaneModels& m, const LaneStates& s, LaneForces& f, const WindField* wind,
+                                     double time) {
+    lanes::batch_dynamic_forces<xsimd::batch<double, xsimd::avx512f>>(m, s, f, wind, time);
+}
+
 }  // namespace
 
-BatchKernels batch_kernels_avx512() { return {forces, advance}; }
+BatchKernels batch_kernels_avx512() { return {forces, advance, dynamic_forces}; }
 
 }  // namespace dragonfly

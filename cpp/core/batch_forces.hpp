@@ -171,13 +171,77 @@ V3<T> wind_at(const WindField& wind, const V3<T>& p, double time) {
     return base + V3<T>{amplitude * sum[0], amplitude * sum[1], amplitude * sum[2]};
 }
 
+// What wing_forces<kMoments> (dragonfly.cpp) does for a lane group at l,
+// the body frame `to_world` turned to the world, moving at `velocity`
+// (body frame) and turning at `omega`, the wings at `pose`: the induced
+// flows, the four plate forces into `out`; returns their sum and (kMoments)
+// their moment about the centre of mass, each acting at its wing's centre
+// of pressure.
+template <bool kMoments, class T>
+void wing_forces(const LaneModels& m, const LaneStates& st, const M3<T>& to_world, const V3<T>& velocity,
+                 const V3<T>& omega, const DriveL<T>& drive, const PoseL<T> (&pose)[kWingCount],
+                 const WindField* wind, double time, const DickinsonCubics& table, std::size_t l, LaneForces& out,
+                 V3<T>& total, V3<T>& moment) {
+    // The wind of wing_forces(): in the body frame at each wing's P, and the
+    // disc's axial speed through the air at the centre. Still air skips it:
+    // the same arithmetic as before.
+    const bool windy = wind && !wind->still();
+    constexpr std::size_t L = kBatchLanes;
+    V3<T> through_air = velocity, wind_body[kWingCount];
+    if (windy) {
+        const V3<T> position = load3<T>(&st.position[0][l], L);
+        through_air = velocity - transpose_times(to_world, wind_at(*wind, position, time));
+        for (int w = 0; w < kWingCount; ++w) {
+            if (wind->uniform()) {
+                const Vec3& mean = wind->mean();
+                wind_body[w] = transpose_times(to_world, V3<T>{T(mean.x), T(mean.y), T(mean.z)});
+            } else {
+                const V3<T> at = position + times(to_world, pose[w].point);
+                wind_body[w] = transpose_times(to_world, wind_at(*wind, at, time));
+            }
+        }
+    }
+    const T rho = load<T>(&m.rho[l]), factor = load<T>(&m.induced_power_factor[l]);
+    T flow[kWingCount];
+    for (int p = 0; p < 2; ++p) {
+        // Both wings of a pair have the same span and swept angle: one
+        // disc area serves both (the same bits as computing it twice).
+        const T span = load<T>(&m.span[p][l]);
+        const T disc_area = drive.amplitude * half_range<T>(m, p, drive.gait, l) * span * span;
+        for (int w = 2 * p; w < 2 * p + 2; ++w)
+            flow[w] = induced(load<T>(&st.filtered_thrust[w][l]), dot(through_air, pose[w].stroke_normal), rho,
+                              disc_area, factor);
+    }
+    const T fit_a = load<T>(&m.fit[kForwardGait][l]), fit_b = load<T>(&m.fit[kHoverGait][l]);
+    const T cfh = load<T>(&m.cfh[l]);
+    const T zero(0.0);
+    total = V3<T>{zero, zero, zero};
+    moment = V3<T>{zero, zero, zero};
+    for (int w = 0; w < kWingCount; ++w) {
+        const PoseL<T>& ps = pose[w];
+        V3<T> air = -((velocity + ps.point_velocity) + cross(omega, ps.point)) - flow[w] * ps.stroke_normal;
+        if (windy) air = air + wind_body[w];
+        if (w >= 2) air = air - (cfh * flow[w - 2]) * pose[w - 2].stroke_normal;
+        const PlateL<T> f = plate(fit_a, fit_b, drive.gait, air, ps.normal, load<T>(&m.area[w / 2][l]), rho, table);
+        put3(&out.wing_force[w][0][l], L, f.force);
+        put(&out.sin_alpha[w][l], f.sin_alpha);
+        put(&out.thrust[w][l], dot(ps.stroke_normal, f.force));
+        put(&out.induced[w][l], flow[w]);
+        total = total + f.force;
+        if (kMoments) {
+            // centre_of_pressure_share() (dragonfly.cpp): Dickinson, Lehmann & Sane 1999.
+            const T s = magnitude(f.sin_alpha);
+            const T alpha = asin_lanes(s, root(std_max(zero, T(1.0) - s * s)));
+            const T share = T(0.82) * alpha / T(kPi) + T(0.05);
+            const V3<T> centre = ps.point + (share * load<T>(&m.chord[w / 2][l])) * ps.chord;
+            moment = moment + cross(centre, f.force);
+        }
+    }
+}
+
 // The kernel: every lane group of the batch.
 template <class T>
 void batch_forces(const LaneModels& m, const LaneStates& st, LaneForces& out, const WindField* wind, double time) {
-    // The wind of wing_forces() (dragonfly.cpp): in the body frame at each
-    // wing's P, and the disc's axial speed through the air at the centre.
-    // Still air skips it: the same arithmetic as before.
-    const bool windy = wind && !wind->still();
     constexpr std::size_t W = Lane<T>::width, L = kBatchLanes;
     const DickinsonCubics table = dickinson_cubics();
     for (std::size_t l = 0; l < L; l += W) {
@@ -199,48 +263,8 @@ void batch_forces(const LaneModels& m, const LaneStates& st, LaneForces& out, co
             put(&out.angles[p][1][l], left.flap);
             put(&out.angles[p][2][l], left.feather);
         }
-        V3<T> through_air = velocity, wind_body[kWingCount];
-        if (windy) {
-            const V3<T> position = load3<T>(&st.position[0][l], L);
-            through_air = velocity - transpose_times(to_world, wind_at(*wind, position, time));
-            for (int w = 0; w < kWingCount; ++w) {
-                if (wind->uniform()) {
-                    const Vec3& mean = wind->mean();
-                    wind_body[w] = transpose_times(to_world, V3<T>{T(mean.x), T(mean.y), T(mean.z)});
-                } else {
-                    const V3<T> at = position + times(to_world, pose[w].point);
-                    wind_body[w] = transpose_times(to_world, wind_at(*wind, at, time));
-                }
-            }
-        }
-        const T rho = load<T>(&m.rho[l]), factor = load<T>(&m.induced_power_factor[l]);
-        T flow[kWingCount];
-        for (int p = 0; p < 2; ++p) {
-            // Both wings of a pair have the same span and swept angle: one
-            // disc area serves both (the same bits as computing it twice).
-            const T span = load<T>(&m.span[p][l]);
-            const T disc_area = drive.amplitude * half_range<T>(m, p, drive.gait, l) * span * span;
-            for (int w = 2 * p; w < 2 * p + 2; ++w)
-                flow[w] = induced(load<T>(&st.filtered_thrust[w][l]), dot(through_air, pose[w].stroke_normal), rho,
-                                  disc_area, factor);
-        }
-        const T fit_a = load<T>(&m.fit[kForwardGait][l]), fit_b = load<T>(&m.fit[kHoverGait][l]);
-        const T cfh = load<T>(&m.cfh[l]);
-        const T zero(0.0);
-        V3<T> total{zero, zero, zero};
-        for (int w = 0; w < kWingCount; ++w) {
-            const PoseL<T>& ps = pose[w];
-            V3<T> air = -((velocity + ps.point_velocity) + cross(omega, ps.point)) - flow[w] * ps.stroke_normal;
-            if (windy) air = air + wind_body[w];
-            if (w >= 2) air = air - (cfh * flow[w - 2]) * pose[w - 2].stroke_normal;
-            const PlateL<T> f =
-                plate(fit_a, fit_b, drive.gait, air, ps.normal, load<T>(&m.area[w / 2][l]), rho, table);
-            put3(&out.wing_force[w][0][l], L, f.force);
-            put(&out.sin_alpha[w][l], f.sin_alpha);
-            put(&out.thrust[w][l], dot(ps.stroke_normal, f.force));
-            put(&out.induced[w][l], flow[w]);
-            total = total + f.force;
-        }
+        V3<T> total, unused;
+        wing_forces<false>(m, st, to_world, velocity, omega, drive, pose, wind, time, table, l, out, total, unused);
         put3(&out.aerodynamic[0][l], L, times(to_world, total));
     }
 }

@@ -1,7 +1,8 @@
-// wing_pose() over lanes (batch.hpp): the left wing of a pair, each lane
-// with its own model and drive. The arithmetic of wing_kinematics.cpp's
-// pose_of<false> and fourier_series.hpp, operation for operation; its
-// branches on the gait (g <= 0, g >= 1, the blend moving) are selects.
+// wing_pose() over lanes (batch.hpp): a wing of a pair, each lane with its
+// own model and drive (and, in the dynamic attitude, each wing its own
+// asymmetry). The arithmetic of wing_kinematics.cpp's pose_of and
+// fourier_series.hpp, operation for operation; its branches on the gait
+// (g <= 0, g >= 1, the blend moving) are selects.
 #pragma once
 
 #include "batch.hpp"
@@ -65,7 +66,7 @@ SeriesL<T> blend(const SeriesL<T>& fwd, const SeriesL<T>& hov, const T& g) {
 template <class T>
 struct PoseL {
     T stroke_plane, flap, feather;  // WingAngles
-    V3<T> chord, normal, stroke_normal, point, point_velocity;
+    V3<T> span, chord, normal, stroke_normal, point, point_velocity;
 };
 
 // What the pose reads of each lane's state: the drive and its rates.
@@ -82,9 +83,23 @@ DriveL<T> load_drive(const LaneStates& s, std::size_t l) {
             load<T>(&s.rate_stroke_plane[l]), load<T>(&s.rate_gait[l])};
 }
 
-// pose_of<false> for the left wing of pair p (wing_kinematics.cpp).
+// A wing's WingAsymmetry over lanes.
 template <class T>
-PoseL<T> left_pose(const LaneModels& m, int p, const DriveL<T>& d, std::size_t l) {
+struct AsymmetryL {
+    T amplitude, flap_mean, stroke_plane, feather_mean;
+};
+
+template <class T>
+AsymmetryL<T> load_asymmetry(const double (&a)[4][kBatchLanes], std::size_t l) {
+    return {load<T>(&a[0][l]), load<T>(&a[1][l]), load<T>(&a[2][l]), load<T>(&a[3][l])};
+}
+
+// pose_of<kAsymmetric> (wing_kinematics.cpp) for a wing of pair p on side
+// `side` (+1 left, -1 right) rooted at `root`: without the asymmetry
+// exactly the symmetric wing's arithmetic, with it each wing's own.
+template <bool kAsymmetric, class T>
+PoseL<T> pose_of(const LaneModels& m, int p, const T& side, const V3<T>& root, const DriveL<T>& d,
+                 const AsymmetryL<T>& asym, const AsymmetryL<T>& asym_rate, std::size_t l) {
     const T g = d.gait;
     const SeriesL<T> flap_f = series<T>(m, p, 0, kForwardGait, l), flap_h = series<T>(m, p, 0, kHoverGait, l);
     const SeriesL<T> flap = blend(flap_f, flap_h, g);
@@ -99,15 +114,28 @@ PoseL<T> left_pose(const LaneModels& m, int p, const DriveL<T>& d, std::size_t l
     const SinCosL<T> beat = sin_cos(tau);
     const SeriesValueL<T> fl = evaluate(flap, beat.cos, beat.sin);
     const SeriesValueL<T> fe = evaluate(feather, beat.cos, beat.sin);
-    const T amplitude = d.amplitude;
+    // The wing's own amplitude factor and its rate.
+    const T amplitude = kAsymmetric ? d.amplitude * (T(1.0) + asym.amplitude) : d.amplitude;
+    const T amplitude_rate = kAsymmetric
+                                 ? d.rate_amplitude * (T(1.0) + asym.amplitude) + d.amplitude * asym_rate.amplitude
+                                 : d.rate_amplitude;
 
     PoseL<T> pose;
     pose.stroke_plane = d.stroke_plane + stroke_plane_offset;
     pose.flap = flap.mean + amplitude * fl.oscillation;
     pose.feather = feather.mean + amplitude * fe.oscillation;
+    if (kAsymmetric) {
+        pose.stroke_plane = pose.stroke_plane + asym.stroke_plane;
+        pose.flap = pose.flap + asym.flap_mean;
+        pose.feather = pose.feather + asym.feather_mean;
+    }
     T phase_rate = T(kTwoPi) * d.frequency;
-    T flap_rate = fl.oscillation * d.rate_amplitude;
+    T flap_rate = fl.oscillation * amplitude_rate;
     T stroke_plane_rate = d.rate_stroke_plane;
+    if (kAsymmetric) {
+        flap_rate = flap_rate + asym_rate.flap_mean;
+        stroke_plane_rate = stroke_plane_rate + asym_rate.stroke_plane;
+    }
     // !(a == b), not a != b: AVX's != is ordered (false for NaN), C++'s is not.
     const auto moving = !(d.rate_gait == T(0.0));
     if (Lane<T>::any(moving)) {
@@ -129,16 +157,24 @@ PoseL<T> left_pose(const LaneModels& m, int p, const DriveL<T>& d, std::size_t l
     const T zero(0.0);
     const V3<T> n_s{sb, zero, cb};
     const V3<T> u_s{-cb, zero, sb};
-    const V3<T> y_s{zero, T(1.0), zero};  // the left wing: side +1
+    const V3<T> y_s{zero, side, zero};
     const V3<T> t_up = -sp * y_s + cp * u_s;
-    const V3<T> span = cp * y_s + sp * u_s;
+    pose.span = cp * y_s + sp * u_s;
     pose.stroke_normal = n_s;
     pose.chord = ct * t_up - st * n_s;
     pose.normal = st * t_up + ct * n_s;
     const T radius = load<T>(&m.point_radius[p][l]);
-    pose.point = load3<T>(&m.root[p][0][l], kBatchLanes) + radius * span;
+    pose.point = root + radius * pose.span;
     pose.point_velocity = radius * (flap_rate * t_up + stroke_plane_rate * sp * n_s);
     return pose;
+}
+
+// The left wing of pair p, symmetric (pose_of<false>).
+template <class T>
+PoseL<T> left_pose(const LaneModels& m, int p, const DriveL<T>& d, std::size_t l) {
+    const T zero(0.0);
+    const AsymmetryL<T> none{zero, zero, zero, zero};
+    return pose_of<false>(m, p, T(1.0), load3<T>(&m.root[p][0][l], kBatchLanes), d, none, none, l);
 }
 
 // mirrored(): the right wing, every y negated.

@@ -3,7 +3,7 @@
 // processor runs it.
 #include "lanes_simd.hpp"
 #include "batch_advance.hpp"
-#include "batch_forces.hpp"
+#include "batch_dynamic.hpp"
 
 namespace dragonfly {
 
@@ -18,8 +18,13 @@ DRAGONFLY_KERNEL void advance(const LaneModels& m, LaneStates& s, const LaneForc
     lanes::batch_advance<xsimd::batch<double, xsimd::sse2>>(m, s, f, dt);
 }
 
+DRAGONFLY_KERNEL void dynamic_forces(const LaneModels& m, const LaneStates& s, LaneForces& f, const WindField* wind,
+                                     double time) {
+    lanes::batch_dynamic_forces<xsimd::batch<double, xsimd::sse2>>(m, s, f, wind, time);
+}
+
 }  // namespace
 
-BatchKernels batch_kernels_sse2() { return {forces, advance}; }
+BatchKernels batch_kernels_sse2() { return {forces, advance, dynamic_forces}; }
 
 }  // namespace dragonfly

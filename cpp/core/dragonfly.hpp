@@ -61,6 +61,8 @@ struct AttitudeMeter {
     int next = 0, filled = 0, bin = -1;
 };
 
+struct BatchKernels;  // batch.hpp
+
 struct DragonflyModel {
     Parameters params;
     WingModel wings[kWingCount];
@@ -69,6 +71,11 @@ struct DragonflyModel {
     double dt;                 // the step it was built for (s)
     AttitudeModel attitude = AttitudeModel::Kinematic;
     BodyInertia inertia;       // the rigid body and the wings' masses (used by the dynamic attitude)
+    // The batch kernels its beat-long probes may evaluate eight phases at
+    // once with (trim.cpp; the same bits): a World's, chosen by
+    // DRAGONFLY_SIMD when it is built. None (a model built on its own): one
+    // by one.
+    const BatchKernels* kernels = nullptr;
 
     // params must be valid (validate(), which the scene's rule book runs).
     static DragonflyModel build(const Parameters& params, double dt);

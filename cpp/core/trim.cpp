@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "batch.hpp"
+
 namespace dragonfly {
 
 namespace {
@@ -9,18 +11,51 @@ namespace {
 constexpr int kSamples = 64;     // per beat, as settle_wake
 constexpr int kIterations = 12;  // Newton steps: the trim converges in a handful
 constexpr double kTolerance = 1e-6;  // weights
+static_assert(kSamples % kBatchLanes == 0, "a beat's samples fill whole batches");
+
+// The state held (the dynamic attitude: turning at its own angular
+// velocity) at kSamples phases over its beat: use(i, aerodynamic force,
+// moment), both world frame, in the order of i. In the dynamic attitude
+// they go eight at once through the model's batch kernel where it has one
+// and batches (the same bits as one by one, batch.hpp): the pitch retrim's
+// probes every beat were a third of a dynamic step's work.
+template <class Use>
+void over_the_beat(const DragonflyModel& model, const DragonflyState& state, const WindField* wind, Use&& use) {
+    DragonflyState probe = state;
+    probe.tethered = true;
+    const BatchForcesKernel kernel = model.attitude == AttitudeModel::Dynamic && model.kernels && batchable(model)
+                                         ? model.kernels->dynamic_forces
+                                         : nullptr;
+    if (!kernel) {
+        ForceEvaluation eval;
+        for (int i = 0; i < kSamples; ++i) {
+            probe.drive.beat_phase = state.drive.beat_phase + kTwoPi * i / kSamples;
+            evaluate_forces(model, probe, eval, wind);
+            use(i, eval.aerodynamic, eval.moment);
+        }
+        return;
+    }
+    LaneModels lanes;
+    for (int l = 0; l < kBatchLanes; ++l) fill_lane_model(lanes, l, model);
+    LaneStates in;
+    LaneForces out{};
+    for (int first = 0; first < kSamples; first += kBatchLanes) {
+        for (int l = 0; l < kBatchLanes; ++l) {
+            probe.drive.beat_phase = state.drive.beat_phase + kTwoPi * (first + l) / kSamples;
+            pack_lane(in, l, probe);
+            pack_rigid_lane(in, l, probe);
+        }
+        kernel(lanes, in, out, wind, 0.0);
+        for (int l = 0; l < kBatchLanes; ++l)
+            use(first + l, Vec3(out.aerodynamic[0][l], out.aerodynamic[1][l], out.aerodynamic[2][l]),
+                Vec3(out.moment[0][l], out.moment[1][l], out.moment[2][l]));
+    }
+}
 
 // The mean force over one beat with the state's wake as it is.
 Vec3 settled_mean_force(const DragonflyModel& model, const DragonflyState& state, const WindField* wind) {
-    DragonflyState probe = state;
-    probe.tethered = true;  // held (the dynamic attitude: turning at its own angular velocity)
-    ForceEvaluation eval;
     Vec3 sum(0.0);
-    for (int i = 0; i < kSamples; ++i) {
-        probe.drive.beat_phase = state.drive.beat_phase + kTwoPi * i / kSamples;
-        evaluate_forces(model, probe, eval, wind);
-        sum += eval.aerodynamic;
-    }
+    over_the_beat(model, state, wind, [&](int, const Vec3& force, const Vec3&) { sum += force; });
     return sum / double(kSamples);
 }
 
@@ -46,17 +81,12 @@ Balance balance(const DragonflyModel& model, DragonflyState& state, double strok
 }  // namespace
 
 BeatMean beat_mean(const DragonflyModel& model, const DragonflyState& state) {
-    DragonflyState probe = state;
-    probe.tethered = true;  // held: its attitude and angular velocity as they are
-    ForceEvaluation eval;
     BeatMean sum{Vec3(0.0), Vec3(0.0)};
     const Mat3 to_body = glm::transpose(glm::mat3_cast(state.body.attitude));
-    for (int i = 0; i < kSamples; ++i) {
-        probe.drive.beat_phase = state.drive.beat_phase + kTwoPi * i / kSamples;
-        evaluate_forces(model, probe, eval);
-        sum.force += eval.aerodynamic;
-        sum.moment += to_body * eval.moment;
-    }
+    over_the_beat(model, state, nullptr, [&](int, const Vec3& force, const Vec3& moment) {
+        sum.force += force;
+        sum.moment += to_body * moment;
+    });
     return {sum.force / double(kSamples), sum.moment / double(kSamples)};
 }
 

@@ -46,6 +46,7 @@ struct Unit {
     int count = 1;
     std::size_t index[kBatchLanes] = {};
     std::shared_ptr<const LaneModels> models;  // a batch's lanes (shared by alike batches); none: stepped alone
+    bool dynamic = false;  // a batch in the dynamic attitude (every lane's)
 };
 
 // The models of a scene's dragonflies, built once per distinct parameter set
@@ -53,10 +54,12 @@ struct Unit {
 // millisecond, which a thousand alike would spend a thousand times).
 class ModelCache {
 public:
-    const DragonflyModel& build(const Parameters& params, double dt) {
+    // (Its probes batched with `kernels`: the world's, which outlive it.)
+    const DragonflyModel& build(const Parameters& params, double dt, const BatchKernels* kernels) {
         for (const DragonflyModel& m : models_)
             if (std::memcmp(&m.params, &params, sizeof params) == 0) return m;
         models_.push_back(DragonflyModel::build(params, dt));
+        models_.back().kernels = kernels;
         return models_.back();
     }
     // The pilot of these parameters in this world's air and among its obstacles.
@@ -214,20 +217,67 @@ struct World::Impl {
         if (observer) observer->observe(i, k, d.state, d.eval, mode(i));
     }
 
+    // The forces of a batch's lanes at step k (a lane no dragonfly fills
+    // computes lane 0's again, unread), from its dragonflies' states.
+    void evaluate_unit(const Unit& u, long k, LaneStates& in, LaneForces& out) {
+        for (int l = 0; l < kBatchLanes; ++l) {
+            const DragonflyState& state = flies[u.index[l < u.count ? l : 0]].state;
+            pack_lane(in, l, state);
+            if (u.dynamic) pack_rigid_lane(in, l, state);
+        }
+        const WindField* air = wind.still() ? nullptr : &wind;
+        if (u.dynamic) return kernels.dynamic_forces(*u.models, in, out, air, k * dt);
+        kernels.forces(*u.models, in, out, air, k * dt);
+        keep_angular_velocity(in, out);
+    }
+
+    // A lane's forces into its dragonfly, shown to the observer.
+    void take_forces(const Unit& u, int l, const LaneForces& out, long k, StepObserver* observer) {
+        Dragonfly& d = flies[u.index[l]];
+        unpack_lane(out, l, d.eval);
+        if (u.dynamic) unpack_rigid_lane(out, l, d.eval);
+        if (observer) observer->observe(u.index[l], k, d.state, d.eval, mode(u.index[l]));
+    }
+
     // decide() for a batch (World::decide()): the pilots one by one, the
-    // forces of all together (a lane no dragonfly fills computes lane 0's
-    // again, unread); step_batch() packs them again for the step.
+    // forces of all together; step_batch() packs them again for the step.
     void decide(const Unit& u, long k, StepObserver* observer) {
         for (int l = 0; l < u.count; ++l) steer(u.index[l], k);
         LaneStates in;
-        LaneForces out;
-        for (int l = 0; l < kBatchLanes; ++l) pack_lane(in, l, flies[u.index[l < u.count ? l : 0]].state);
-        kernels.forces(*u.models, in, out, wind.still() ? nullptr : &wind, k * dt);
-        keep_angular_velocity(in, out);
-        for (int l = 0; l < u.count; ++l) {
-            Dragonfly& d = flies[u.index[l]];
-            unpack_lane(out, l, d.eval);
-            if (observer) observer->observe(u.index[l], k, d.state, d.eval, mode(u.index[l]));
+        LaneForces out{};  // (the dynamic kernel leaves the kinematic angles)
+        evaluate_unit(u, k, in, out);
+        for (int l = 0; l < u.count; ++l) take_forces(u, l, out, k, observer);
+    }
+
+    // step_unit() of a batch in the dynamic attitude: the forces of all its
+    // lanes together every step, each dragonfly's advance() (the rigid body,
+    // and the inner loop, which sets the wings' asymmetries for the next
+    // step) and decisions alone, as a dragonfly stepped alone takes them.
+    void step_rigid_batch(const Unit& u, long from, long to, bool decided, StepObserver* observer) {
+        bool active[kBatchLanes] = {};
+        int flying = u.count;
+        for (int l = 0; l < u.count; ++l) active[l] = true;
+        LaneStates in;
+        LaneForces out{};
+        for (long k = from; k < to && flying > 0; ++k) {
+            if (k > from || !decided) {
+                for (int l = 0; l < u.count; ++l)
+                    if (active[l]) steer(u.index[l], k);
+                evaluate_unit(u, k, in, out);
+                for (int l = 0; l < u.count; ++l)
+                    if (active[l]) take_forces(u, l, out, k, observer);
+            }
+            for (int l = 0; l < u.count; ++l) {
+                if (!active[l]) continue;
+                Dragonfly& d = flies[u.index[l]];
+                advance(*d.model, d.state, d.eval, dt);
+                if (!inside_envelope(d.state)) {
+                    d.left_envelope = k;
+                    any_left.store(true, std::memory_order_relaxed);
+                    active[l] = false;
+                    --flying;
+                }
+            }
         }
     }
 
@@ -246,6 +296,8 @@ struct World::Impl {
                     break;
                 }
             }
+        } else if (u.dynamic) {
+            step_rigid_batch(u, from, to, decided, observer);
         } else {
             step_batch(u, from, to, decided, observer);
         }
@@ -372,18 +424,19 @@ struct World::Impl {
         }
     }
 
-    // The units: dragonflies the batch covers (batchable())
-    // in batches of kBatchLanes in the order of the scene, a last batch
-    // of what is left (one alone steps alone), the others one by one.
+    // The units: dragonflies the batch covers (batchable()) in batches of
+    // kBatchLanes in the order of the scene, one attitude model to a batch,
+    // a last batch of each of what is left (one alone steps alone), the
+    // others one by one.
     void make_units() {
         units.clear();
-        kernels = batch_kernels(arch);
-        Unit batch;
+        Unit batches[2];  // kinematic, dynamic: the one being filled
         // Batches whose lanes are alike (a swarm of one species) share one
         // LaneModels, which then stays in the cache from unit to unit (ten
         // thousand dragonflies' own would be 13 MB, read every block).
         std::vector<std::shared_ptr<const LaneModels>> distinct;
-        auto close = [&] {
+        auto close = [&](Unit& batch) {
+            const bool dynamic = batch.dynamic;
             if (batch.count >= 2) {
                 std::shared_ptr<LaneModels> lanes(new LaneModels());  // zeroed, padding too: compared below
                 for (int l = 0; l < kBatchLanes; ++l)
@@ -405,19 +458,25 @@ struct World::Impl {
             }
             batch = Unit();
             batch.count = 0;
+            batch.dynamic = dynamic;
         };
-        batch.count = 0;
+        for (int b = 0; b < 2; ++b) {
+            batches[b].count = 0;
+            batches[b].dynamic = b == 1;
+        }
         for (std::size_t i = 0; i < flies.size(); ++i) {
-            if (kernels.forces && batchable(*flies[i].model)) {
+            const DragonflyModel& model = *flies[i].model;
+            if (kernels.forces && batchable(model)) {
+                Unit& batch = batches[model.attitude == AttitudeModel::Dynamic ? 1 : 0];
                 batch.index[batch.count++] = i;
-                if (batch.count == kBatchLanes) close();
+                if (batch.count == kBatchLanes) close(batch);
             } else {
                 Unit one;
                 one.index[0] = i;
                 units.push_back(std::move(one));
             }
         }
-        close();
+        for (Unit& batch : batches) close(batch);
     }
 
     // Stops the run (SceneError) when a dragonfly has left the physical
@@ -499,6 +558,8 @@ World::World(const Scene& scene, int threads) : impl_(new Impl) {
     w.dt = scene.dt;
     w.wind = WindField(scene.wind, scene.seed);
     w.obstacles = scene.obstacles;
+    w.arch = batch_arch_from_environment();
+    w.kernels = batch_kernels(w.arch);  // (the starts' probes use them too)
     const std::size_t n = w.setups.size();
     w.flies.resize(n);
     StartCache starts;
@@ -507,7 +568,7 @@ World::World(const Scene& scene, int threads) : impl_(new Impl) {
         const DragonflySetup& s = w.setups[i];
         Dragonfly& d = w.flies[i];
         const Parameters params = s.parameters();
-        d.model = &w.models.build(params, w.dt);
+        d.model = &w.models.build(params, w.dt, &w.kernels);
         // Each dragonfly draws from its own stream of the scene's seed.
         Random rng(scene.seed, i);
         try {
@@ -558,7 +619,6 @@ World::World(const Scene& scene, int threads) : impl_(new Impl) {
     w.threads = std::max(1, std::min({threads > 0 ? threads : cores, useful, static_cast<int>(n)}));
     w.pool.reset(new WorkerPool(w.threads));
     w.threads = w.pool->size();  // fewer when the system would not start them all
-    w.arch = batch_arch_from_environment();
     w.make_units();
 }
 

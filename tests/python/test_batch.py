@@ -5,7 +5,9 @@ width this processor runs, on 1 and 2 threads, for a scene of eleven
 dragonflies of all three species (a batch of eight and one of three, so the
 batch size does not divide the count), open loop and on routes, one tethered
 and one in the dynamic attitude (which steps alone), in still air and in a
-gusty wind with a local source. The golden scenes hold
+gusty wind with a local source; and the same eleven all in the dynamic
+attitude (batches of their own: the forces batched, the rigid body and its
+inner loop stepped per dragonfly) in the wind. The golden scenes hold
 with the batch off as they do with it on (test_golden.py)."""
 
 import json
@@ -87,6 +89,20 @@ def test_batched_and_alone_record_the_same_bits(simd, air):
         for threads in (1, 2):
             simd(width)
             assert_same_bits(alone, arrays(scene, threads), f"{width}, {threads} threads")
+
+
+def test_dynamic_batched_and_alone_record_the_same_bits(simd):
+    scene = dict(mixed_scene(), wind=WINDY, duration=0.15)
+    for d in scene["dragonflies"]:
+        d["params"]["attitude_model"] = "dynamic"
+    simd("scalar")
+    assert dc.World(dc.parse_scene(scene), threads=1).simd == "scalar"  # batched, not alone
+    simd("off")
+    alone = arrays(scene, 1)
+    for width in WIDTHS:
+        for threads in (1, 2):
+            simd(width)
+            assert_same_bits(alone, arrays(scene, threads), f"dynamic, {width}, {threads} threads")
 
 
 @pytest.mark.parametrize("name", ["six_crossing", "shared_routes", "perches"])

@@ -1,0 +1,144 @@
+// The dynamic attitude's batched force evaluation (batch_dynamic.hpp)
+// gives each lane the scalar evaluate_forces() bits: the kernel of every
+// instruction set this processor runs against it on random rigid-body
+// states (each wing its own asymmetry and rate, an angular momentum, held
+// and free bodies), a beat's mean through it, and whole dynamic worlds
+// (their starts' and pitch retrims' probes batched too) with the batch off
+// and on, on 1 and 2 threads.
+#include "batch_checks.hpp"
+#include "trim.hpp"
+
+using namespace dragonfly;
+using namespace dragonfly::batch_checks;
+
+namespace {
+
+// random_state() with what the dynamic attitude adds: each wing's own
+// asymmetry within a few times the inner loop's limits, and their rates;
+// an angular momentum of the order of a 10 rad/s kick.
+DragonflyState random_rigid_state(std::mt19937_64& rng, const DragonflyModel& model, int round) {
+    DragonflyState s = random_state(rng, model, round);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int w = 0; w < kWingCount; ++w) {
+        s.asymmetry[w] = {0.3 * u(rng), 0.5 * u(rng), 0.4 * u(rng), 0.3 * u(rng)};
+        s.asymmetry_rate[w] = {20.0 * u(rng), 40.0 * u(rng), 30.0 * u(rng), 20.0 * u(rng)};
+    }
+    if (round % 6 == 0) s.asymmetry[1] = s.asymmetry_rate[1] = WingAsymmetry{};
+    s.angular_momentum = 3e-7 * Vec3(u(rng), u(rng), u(rng));
+    return s;
+}
+
+}  // namespace
+
+TEST(BatchDynamic, TheKernelGivesEachLaneTheScalarBits) {
+    const std::vector<WindField> air = airs();
+    std::vector<DragonflyModel> models;
+    LaneModels lanes;
+    for (int l = 0; l < kBatchLanes; ++l) {
+        models.push_back(lane_model(l, AttitudeModel::Dynamic));
+        ASSERT_TRUE(batchable(models.back()));
+        fill_lane_model(lanes, l, models.back());
+    }
+    std::mt19937_64 rng(13);
+    int held = 0, free = 0;
+    for (int round = 0; round < 400; ++round) {
+        DragonflyState states[kBatchLanes];
+        LaneStates in;
+        for (int l = 0; l < kBatchLanes; ++l) {
+            states[l] = random_rigid_state(rng, models[l], round + l);
+            pack_lane(in, l, states[l]);
+            pack_rigid_lane(in, l, states[l]);
+            (in.held[l] != 0.0 ? held : free) += 1;
+        }
+        const WindField* wind = round % 5 == 0 ? nullptr : &air[round % 4];
+        const double time = 0.01 * round;
+        for (BatchArch arch : archs_here()) {
+            LaneForces out{};
+            batch_kernels(arch).dynamic_forces(lanes, in, out, wind, time);
+            for (int l = 0; l < kBatchLanes; ++l) {
+                ForceEvaluation scalar, batched;
+                evaluate_forces(models[l], states[l], scalar, wind, time);
+                unpack_lane(out, l, batched);
+                unpack_rigid_lane(out, l, batched);
+                expect_same(scalar, batched, std::string(batch_arch_name(arch)) + " round " +
+                                                 std::to_string(round) + " lane " + std::to_string(l));
+            }
+        }
+        if (HasFailure()) break;  // one round's report is enough
+    }
+    EXPECT_GT(held, 100);  // both branches of the angular velocity were checked
+    EXPECT_GT(free, 1000);
+}
+
+// A beat's mean force and moment (the pitch retrim's and the start's
+// probes, trim.cpp), eight phases at a time through each kernel against
+// one by one.
+TEST(BatchDynamic, ABeatMeanThroughTheKernelIsTheScalarOne) {
+    std::mt19937_64 rng(21);
+    for (int round = 0; round < 24; ++round) {
+        DragonflyModel model = lane_model(round % kBatchLanes, AttitudeModel::Dynamic);
+        const DragonflyState state = random_rigid_state(rng, model, round);
+        const BeatMean alone = beat_mean(model, state);
+        for (BatchArch arch : archs_here()) {
+            const BatchKernels kernels = batch_kernels(arch);
+            model.kernels = &kernels;
+            const BeatMean batched = beat_mean(model, state);
+            model.kernels = nullptr;
+            for (int k = 0; k < 3; ++k) {
+                EXPECT_TRUE(same_bits(alone.force[k], batched.force[k])) << batch_arch_name(arch) << " " << round;
+                EXPECT_TRUE(same_bits(alone.moment[k], batched.moment[k])) << batch_arch_name(arch) << " " << round;
+            }
+        }
+    }
+}
+
+TEST(BatchDynamic, ARightWingNotTheLeftsMirrorStepsAlone) {
+    DragonflyModel model = lane_model(0, AttitudeModel::Dynamic);
+    EXPECT_TRUE(batchable(model));
+    model.wings[kHindRight].area *= 1.01;
+    EXPECT_FALSE(batchable(model));
+    model = lane_model(0, AttitudeModel::Dynamic);
+    model.wings[kForeRight].root.y = -0.5 * model.wings[kForeRight].root.y;
+    EXPECT_FALSE(batchable(model));
+}
+
+namespace {
+
+// Eleven dynamic dragonflies (a batch of eight and one of three) of all
+// three species: on routes (hover, waypoints), open loop, one tethered,
+// one perching (gripping on the perch: the held body).
+Scene dynamic_scene() {
+    Scene s;
+    s.duration = 0.15;
+    s.fps = 240.0;
+    s.seed = 5;
+    for (int i = 0; i < 11; ++i) {
+        DragonflySetup d;
+        d.name = "d" + std::to_string(i);
+        d.species = kSpecies[i % 3];
+        d.position = Vec3(0.5 * i, 0.1 * (i % 4), 1.0);
+        d.overrides.push_back({"attitude_model", 1.0});
+        if (i % 4 == 1) d.overrides.push_back({"force_fit", 1.0});
+        if (i % 3 != 2) {
+            d.route.push_back({RouteKind::Waypoint, d.position + Vec3(0.6, 0.3, 0.2), std::nullopt, PerchStyle::None});
+            d.route.push_back({RouteKind::Hover, d.position + Vec3(0.2, -0.1, 0.0), 0.05, PerchStyle::None});
+        }
+        if (i == 5) {
+            d.route.clear();
+            d.route.push_back({RouteKind::Perch, d.position + Vec3(0.0, 0.0, -0.01), 0.05, PerchStyle::Prone});
+        }
+        if (i == 8) d.tethered = true;
+        s.dragonflies.push_back(d);
+    }
+    return s;
+}
+
+}  // namespace
+
+TEST(BatchDynamic, AWorldRecordsTheSameBitsWithTheBatchOffAndOn) {
+    Scene windy = dynamic_scene();
+    windy.wind.velocity = Vec3(0.3, -0.2, 0.0);
+    windy.wind.gust_intensity = 0.3;
+    windy.wind.sources.push_back({Vec3(2.0, 0.0, 1.0), Vec3(0.0, -0.8, 0.0), 1.0, 1.0, WindShape::Sphere});
+    for (const Scene& scene : {dynamic_scene(), windy}) expect_same_runs(scene);
+}
