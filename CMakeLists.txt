@@ -79,6 +79,7 @@ set(DRAGONFLY_CORE_SOURCES
   cpp/core/worker_pool.cpp
   cpp/core/recorder.cpp
   cpp/core/world.cpp
+  cpp/core/world_units.cpp
   cpp/core/simulation.cpp
   cpp/core/trim.cpp
   cpp/core/start.cpp

@@ -15,7 +15,7 @@
 // moment of the wing forces (batch_dynamic.hpp); its advance() (the rigid
 // body and the inner loop) stays per dragonfly. A world steps the pilots
 // and the observers per dragonfly, unpacking a lane only when one of them
-// needs it (world.cpp, step_batch). A batch is of one attitude model.
+// needs it (world_units.cpp, step_batch). A batch is of one attitude model.
 // Each lane's result is the scalar step's, bit for bit.
 #pragma once
 
