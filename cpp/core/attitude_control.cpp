@@ -92,7 +92,7 @@ void measure(AttitudeMeter& m, const WingDrive& drive, const Vec3& rate, const V
 }  // namespace
 
 void steer_attitude(const DragonflyModel& model, DragonflyState& state, const Controls& controls, bool gripping,
-                    double dt) {
+                    double dt, const Vec3& air) {
     const Parameters& p = model.params;
     const BodyState& body = state.body;
     WingAsymmetry next[kWingCount];
@@ -101,7 +101,7 @@ void steer_attitude(const DragonflyModel& model, DragonflyState& state, const Co
         state.attitude_integral = Vec3(0.0);
     } else {
         if (state.drive.beats != state.trimmed_beat && state.authority.moment[1][1] != 0.0) {
-            retrim_pitch(model, state);  // the feed-forward: the trim kept up with the flight
+            retrim_pitch(model, state, air);  // the feed-forward: the trim kept up with the flight
             state.trimmed_beat = state.drive.beats;
         }
         const Attitude& a = body.angles;
@@ -118,8 +118,9 @@ void steer_attitude(const DragonflyModel& model, DragonflyState& state, const Co
         const Mat3& D = state.authority.damping;
         Vec3 moment = -(D * reference_rate);  // what holds the reference's rates against the damping
         // ... and what cancels the sideslip's moment (the coned wings' dihedral
-        // rolls the body away from the side the air comes from; it yaws it too).
-        moment -= state.authority.sideslip * (glm::transpose(glm::mat3_cast(body.attitude)) * body.velocity).y;
+        // rolls the body away from the side the air comes from; it yaws it
+        // too): the slip through the air, not over the ground.
+        moment -= state.authority.sideslip * (glm::transpose(glm::mat3_cast(body.attitude)) * (body.velocity - air)).y;
         Vec3 integral = state.attitude_integral + error * dt;
         for (int a = 0; a < 3; ++a) {
             // PID on the beat-averaged body I dw/dt = M + D w: the closed loop's

@@ -58,9 +58,11 @@ void allocate(const Parameters& p, AttitudeAuthority& a);
 
 // The inner loop for the next instant: sets state.asymmetry (and its rate
 // over dt) from the reference and the body's attitude and angular velocity.
-// A body gripping a perch holds its wings at the trim.
+// A body gripping a perch holds its wings at the trim. `air`: the air's
+// velocity at the centre of mass (world frame), which the pitch retrim's
+// probes hold the body in and the sideslip is measured through.
 void steer_attitude(const DragonflyModel& model, DragonflyState& state, const Controls& controls, bool gripping,
-                    double dt);
+                    double dt, const Vec3& air);
 
 // The rotation (rotation vector, rad, in the frame of `from`) that takes
 // attitude `from` to attitude `to`.

@@ -175,12 +175,14 @@ double held_pitch_moment(const DragonflyModel& model, const DragonflyState& stat
     return beat_mean(model, probe).moment.y;
 }
 
-void retrim_pitch(const DragonflyModel& model, DragonflyState& state) {
+void retrim_pitch(const DragonflyModel& model, DragonflyState& state, const Vec3& air) {
     const double limit = radians(model.params.pitch_flap_limit_deg);
     const double step = radians(2.0);
     const double f0 = state.pitch_trim;
-    const double m0 = held_pitch_moment(model, state, f0) - state.held_pitch_moment;
-    const double slope = (held_pitch_moment(model, state, f0 + step) - state.held_pitch_moment - m0) / step;
+    DragonflyState in_air = state;  // (in still air: the same velocity, bit for bit)
+    in_air.body.velocity -= air;
+    const double m0 = held_pitch_moment(model, in_air, f0) - state.held_pitch_moment;
+    const double slope = (held_pitch_moment(model, in_air, f0 + step) - state.held_pitch_moment - m0) / step;
     // Only a slope of the sign the start measured steers the right way.
     AttitudeAuthority& a = state.authority;
     if (!(slope * a.moment[1][1] > 0.0)) return;

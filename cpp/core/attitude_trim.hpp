@@ -30,8 +30,10 @@ double held_pitch_moment(const DragonflyModel& model, const DragonflyState& stat
 // so that the held pitching moment stays what it was at the start's trim
 // (state.held_pitch_moment); the centre of pressure stays over the centre of
 // mass as the pilot tilts the stroke plane, changes the gait and the speed.
-// Also updates the pitch authority to the slope it measured.
-void retrim_pitch(const DragonflyModel& model, DragonflyState& state);
+// Also updates the pitch authority to the slope it measured. The probes hold
+// the body in `air` (world frame, m/s: the air at the centre of mass, taken
+// as uniform): moving through it at the state's velocity less the air's.
+void retrim_pitch(const DragonflyModel& model, DragonflyState& state, const Vec3& air = Vec3(0.0));
 
 // The beat-averaged moment per unit of each of the inner loop's asymmetries
 // at the state (attitude_control.hpp), their allocation, the

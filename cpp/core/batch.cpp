@@ -215,7 +215,10 @@ void unpack_lane(const LaneForces& f, int lane, ForceEvaluation& out) {
         out.thrust[w] = f.thrust[w][lane];
         out.induced[w] = f.induced[w][lane];
     }
-    for (int k = 0; k < 3; ++k) out.angular_velocity[k] = f.angular_velocity[k][lane];
+    for (int k = 0; k < 3; ++k) {
+        out.angular_velocity[k] = f.angular_velocity[k][lane];
+        out.wind[k] = f.wind[k][lane];
+    }
 }
 
 namespace lanes {

@@ -103,6 +103,7 @@ struct alignas(64) LaneForces {
     // not the kernels': the world copies it from the lanes' state, which
     // advance() then moves on to the next step's).
     double angular_velocity[3][kBatchLanes];
+    double wind[3][kBatchLanes];  // the air at the centre of mass (world; zero in still air)
     // The dynamic attitude's: the moment about the centre of mass (world
     // frame), each wing's angles, the inertia at this pose ([column][row])
     // and the wings' own angular momentum (body frame). Its kernel writes

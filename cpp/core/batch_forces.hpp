@@ -188,9 +188,12 @@ void wing_forces(const LaneModels& m, const LaneStates& st, const M3<T>& to_worl
     const bool windy = wind && !wind->still();
     constexpr std::size_t L = kBatchLanes;
     V3<T> through_air = velocity, wind_body[kWingCount];
+    const T zero(0.0);
+    V3<T> centre_wind{zero, zero, zero};
     if (windy) {
         const V3<T> position = load3<T>(&st.position[0][l], L);
-        through_air = velocity - transpose_times(to_world, wind_at(*wind, position, time));
+        centre_wind = wind_at(*wind, position, time);
+        through_air = velocity - transpose_times(to_world, centre_wind);
         for (int w = 0; w < kWingCount; ++w) {
             if (wind->uniform()) {
                 const Vec3& mean = wind->mean();
@@ -201,6 +204,7 @@ void wing_forces(const LaneModels& m, const LaneStates& st, const M3<T>& to_worl
             }
         }
     }
+    put3(&out.wind[0][l], L, centre_wind);
     const T rho = load<T>(&m.rho[l]), factor = load<T>(&m.induced_power_factor[l]);
     T flow[kWingCount];
     for (int p = 0; p < 2; ++p) {
@@ -214,7 +218,6 @@ void wing_forces(const LaneModels& m, const LaneStates& st, const M3<T>& to_worl
     }
     const T fit_a = load<T>(&m.fit[kForwardGait][l]), fit_b = load<T>(&m.fit[kHoverGait][l]);
     const T cfh = load<T>(&m.cfh[l]);
-    const T zero(0.0);
     total = V3<T>{zero, zero, zero};
     moment = V3<T>{zero, zero, zero};
     for (int w = 0; w < kWingCount; ++w) {

@@ -148,11 +148,13 @@ void wing_forces(const DragonflyModel& model, const DragonflyState& state, const
     const bool windy = wind && !wind->still();
     Vec3 wind_at[kWingCount];
     Vec3 through_air = velocity;
+    out.wind = Vec3(0.0);
     if (windy) {
         const BodyState& body = state.body;
         const Mat3 to_world = glm::mat3_cast(body.attitude);
         const Mat3 to_body = glm::transpose(to_world);
-        through_air = velocity - to_body * wind->velocity(body.position, time);
+        out.wind = wind->velocity(body.position, time);
+        through_air = velocity - to_body * out.wind;
         for (int w = 0; w < kWingCount; ++w)
             wind_at[w] = wind->uniform() ? to_body * wind->mean()
                                          : to_body * wind->velocity(body.position + to_world * poses[w].point, time);
@@ -289,7 +291,7 @@ void advance_attitude(const DragonflyModel& model, DragonflyState& state, const 
         integrate_attitude(body, dt);
         if (controls) turn_reference(body, *controls, dt);
     }
-    if (controls && !state.tethered) steer_attitude(model, state, *controls, gripping, dt);
+    if (controls && !state.tethered) steer_attitude(model, state, *controls, gripping, dt, forces.wind);
 }
 
 }  // namespace

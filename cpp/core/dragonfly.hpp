@@ -125,6 +125,9 @@ struct ForceEvaluation {
     // the angular momentum (the kinematic model's: the pilot's rates).
     Vec3 angular_velocity{0.0};
     Mat3 inertia{0.0};             // body and wings about the centre of mass at this pose, body frame (kg m^2)
+    // The air's velocity at the centre of mass, world frame (m/s; zero in
+    // still air): the air the dynamic attitude's probes hold the body in.
+    Vec3 wind{0.0};
     Vec3 wing_momentum{0.0};       // the wings' own angular momentum from flapping, body frame (kg m^2/s)
 };
 

@@ -85,6 +85,7 @@ inline void expect_same(const ForceEvaluation& a, const ForceEvaluation& b, cons
     for (int k = 0; k < 3; ++k) {
         EXPECT_TRUE(same_bits(a.aerodynamic[k], b.aerodynamic[k])) << where << " aerodynamic " << k;
         EXPECT_TRUE(same_bits(a.angular_velocity[k], b.angular_velocity[k])) << where;
+        EXPECT_TRUE(same_bits(a.wind[k], b.wind[k])) << where << " wind " << k;
     }
     for (int w = 0; w < kWingCount; ++w) {
         for (int k = 0; k < 3; ++k)

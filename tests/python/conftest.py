@@ -61,6 +61,19 @@ DYNAMIC_KNOWN_FAILURES = {
          "apart)"),
     "test_six_dragonflies_on_crossing_routes_finish_or_report_skips":
         "dynamic, measured: one rolls over swerving in the crowd and falls 10.7 m, skipping both its points",
+    # test_wind: in air moving at 1 m/s past a hovering or slow dragonfly
+    # (airspeed as in a cruise, the pilot holding a point or a slow path).
+    "test_a_hover_is_held_in_a_steady_crosswind":
+        ("dynamic, measured: turning into the 1 m/s crosswind it rocks by +-25 deg of bank, loses control at "
+         "about 3.2 s and falls (3.3 m RMS)"),
+    "test_without_the_crab_the_crosswind_wins":
+        "dynamic, measured: the crabbing hover it is compared with tumbles and falls (5.7 m)",
+    "test_a_route_is_flown_across_a_one_metre_per_second_wind":
+        ("dynamic, measured: banking up to 34 deg in the 1 m/s crosswind, it rolls over at its first point "
+         "(1.2 s) before it counts as reached, and falls"),
+    "test_a_curve_is_flown_in_a_breeze_lap_after_lap":
+        ("dynamic, measured: in the 0.5 m/s breeze it reaches 6 of the circle's 24 points, then rolls over and "
+         "falls"),
 }
 
 

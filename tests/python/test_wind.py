@@ -9,6 +9,10 @@ import pytest
 
 import dragonfly_core as dc
 
+# Each flight with both attitude models (conftest.py): the dynamic one's
+# probes hold the body in the air it flies in.
+pytestmark = pytest.mark.usefixtures("attitude_model")
+
 HOVER = [0.0, 0.0, 1.0]
 
 
