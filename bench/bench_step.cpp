@@ -196,9 +196,12 @@ void BM_Dynamic(benchmark::State& bench) {
 BENCHMARK(BM_Dynamic)->ArgsProduct({{1, 100}, {1}, {0, 1}})->UseRealTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 
 // The start of a World of N piloted dragonflies at rest, each with its own
-// heading (so that none shares another's trim): models, trims, settled wakes.
+// heading (so that none shares another's trim): models, trims, settled wakes;
+// range(1) = 1: in the dynamic attitude (its attitude trim and the inner
+// loop's probes too).
 void BM_Start(benchmark::State& bench) {
     const int n = static_cast<int>(bench.range(0));
+    const bool dynamic = bench.range(1) != 0;
     Scene scene;
     scene.duration = 1.0;
     scene.fps = 24;
@@ -210,6 +213,7 @@ void BM_Start(benchmark::State& bench) {
         s.position = Vec3(0.6 * i, 0.0, 1.0);
         s.attitude = attitude_from_degrees(360.0 * i / n, 0.0, 0.0);
         s.route = {{RouteKind::Hover, s.position, 1.0, PerchStyle::None}};
+        if (dynamic) s.overrides.push_back({"attitude_model", 1.0});
     }
     for (auto _ : bench) {
         World world(scene, 1);
@@ -217,7 +221,7 @@ void BM_Start(benchmark::State& bench) {
     }
     bench.counters["starts_per_second"] = benchmark::Counter(double(bench.iterations()) * n, benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_Start)->Arg(1)->Arg(10)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Start)->ArgsProduct({{1, 10}, {0}})->Args({1, 1})->Unit(benchmark::kMillisecond);
 
 // 24 sin/cos pairs of libm: about the trigonometry one step needs.
 void BM_Baseline(benchmark::State& bench) {

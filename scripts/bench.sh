@@ -45,6 +45,7 @@ for (kind, n, threads), p in sorted(pairs.items()):
               f"less CPU per dragonfly-step ({p['1'].get('label', '')})")
 for name, b in rows.items():
     if name.startswith("BM_Start/"):
-        n = name.split("/")[1]
-        print(f"{n:>5} piloted starts, each its own trim: {b['cpu_time'] / int(n):.2f} ms each")
+        n, dynamic = name.split("/")[1:3]
+        attitude = "dynamic" if dynamic == "1" else "kinematic"
+        print(f"{n:>5} piloted starts ({attitude}), each its own trim: {b['cpu_time'] / int(n):.2f} ms each")
 PY
