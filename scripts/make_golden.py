@@ -2,8 +2,8 @@
 free flight, a tethered dragonfly, a route with a hover, cruising, both
 perches (one taking off again), a six-dragonfly crossing with avoidance and
 three sharing one route (a moving hover point, a start delay, a route
-offset, a perch taken in turn), with the arrays and report the core gives
-for them. tests/python/test_golden.py
+offset, a perch taken in turn), and the dynamic attitude's flights, with the
+arrays and report the core gives for them. tests/python/test_golden.py
 checks that the core still gives exactly these bits.
 
 Regenerate them only when behaviour changes on purpose, and say why in the
@@ -52,7 +52,25 @@ def golden_scenes():
     ], 10.0, 100.0)
     six = courses.six_crossing(fps=50.0)
     return {"free_flight": free, "odd_fps": odd_fps, "hover": hover, "cruise": cruise, "perches": perches,
-            "six_crossing": six, "shared_routes": shared_routes()}
+            "six_crossing": six, "shared_routes": shared_routes(), "dynamic": dynamic(azuma)}
+
+
+def dynamic(azuma):
+    """The dynamic attitude (attitude from torques, docs/model.md): open loop
+    and tethered, a hover on the way to a waypoint, and a prone perch taken,
+    held (the grip) and left, in still air."""
+    dyn = {"attitude_model": "dynamic"}
+    return courses.scene([
+        {"name": "free", "position": [0, 0, 1], "velocity": azuma, "pitch_deg": 10.0, "params": dyn},
+        {"name": "tethered", "position": [0, 1, 1], "velocity": azuma, "pitch_deg": 10.0, "tethered": True,
+         "params": dyn},
+        {"name": "hovers", "position": [0, 2, 1], "params": dyn, "route": [
+            {"kind": "hover", "position": [0.5, 2, 1.1], "duration": 1.0},
+            {"kind": "waypoint", "position": [1.5, 2.3, 1.0]}]},
+        {"name": "perches", "position": [0, -2, 1], "params": dyn, "route": [
+            {"kind": "perch", "position": [1.0, -2, 0.5], "style": "prone", "duration": 1.0},
+            {"kind": "waypoint", "position": [2.0, -2, 1.0]}]},
+    ], 6.0, 100.0)
 
 
 def shared_routes():

@@ -41,9 +41,11 @@ bool mirrors(const WingModel& left, const WingModel& right) {
 }  // namespace
 
 bool batchable(const DragonflyModel& model) {
+    const WingModel& fore = model.wings[kForeLeft];
+    const WingModel& hind = model.wings[kHindLeft];
     return model.attitude == AttitudeModel::Kinematic ||
-           (mirrors(model.wings[kForeLeft], model.wings[kForeRight]) &&
-            mirrors(model.wings[kHindLeft], model.wings[kHindRight]));
+           (same(fore.side, 1.0) && !fore.hind && same(hind.side, 1.0) && hind.hind &&
+            mirrors(fore, model.wings[kForeRight]) && mirrors(hind, model.wings[kHindRight]));
 }
 
 void fill_lane_model(LaneModels& m, int lane, const DragonflyModel& model) {
@@ -130,7 +132,7 @@ void pack_lane(LaneStates& s, int lane, const DragonflyState& state) {
     s.wrapped[lane] = 0.0;
 }
 
-void pack_rigid_lane(LaneStates& s, int lane, const DragonflyState& state) {
+void pack_dynamic_lane(LaneStates& s, int lane, const DragonflyState& state) {
     for (int w = 0; w < kWingCount; ++w) {
         const WingAsymmetry* a[2] = {&state.asymmetry[w], &state.asymmetry_rate[w]};
         double(*into[2])[4][kBatchLanes] = {&s.asymmetry[w], &s.asymmetry_rate[w]};
@@ -145,7 +147,7 @@ void pack_rigid_lane(LaneStates& s, int lane, const DragonflyState& state) {
     s.held[lane] = state.tethered || (state.controls && state.controls->grip) ? 1.0 : 0.0;
 }
 
-void unpack_rigid_lane(const LaneForces& f, int lane, ForceEvaluation& out) {
+void unpack_dynamic_lane(const LaneForces& f, int lane, ForceEvaluation& out) {
     for (int w = 0; w < kWingCount; ++w)
         out.angles[w] = {f.wing_angles[w][0][lane], f.wing_angles[w][1][lane], f.wing_angles[w][2][lane]};
     for (int k = 0; k < 3; ++k) {

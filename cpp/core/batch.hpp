@@ -14,8 +14,10 @@
 // finds the body's angular velocity from its angular momentum and the
 // moment of the wing forces (batch_dynamic.hpp); its advance() (the rigid
 // body and the inner loop) stays per dragonfly. A world steps the pilots
-// and the observers per dragonfly, unpacking a lane only when one of them
-// needs it (world_units.cpp, step_batch). A batch is of one attitude model.
+// and the observers per dragonfly, unpacking a kinematic lane only when one
+// of them needs it (world_units.cpp, step_batch), a dynamic one every step
+// (step_dynamic_batch: its inner loop runs every step). A batch is of one
+// attitude model.
 // Each lane's result is the scalar step's, bit for bit.
 #pragma once
 
@@ -80,7 +82,7 @@ struct alignas(64) LaneStates {
     double rate_attitude[3][kBatchLanes];
     double amplitude_min[kBatchLanes], pitch_limit[kBatchLanes], bank_limit[kBatchLanes];
     double moves[kBatchLanes], controlled[kBatchLanes], wrapped[kBatchLanes];
-    // The dynamic attitude's (pack_rigid_lane): each wing's asymmetry and
+    // The dynamic attitude's (pack_dynamic_lane): each wing's asymmetry and
     // its rate (amplitude, flap mean, stroke plane, feather mean), the
     // angular momentum (world frame), and whether the body is held
     // (tethered or gripping: it turns at its own angular velocity).
@@ -90,12 +92,12 @@ struct alignas(64) LaneStates {
     double held[kBatchLanes];
 };
 
-// The force evaluation of each lane (the kinematic fields of
-// ForceEvaluation), [field][lane].
+// The force evaluation of each lane (ForceEvaluation's fields; the dynamic
+// attitude's below), [field][lane].
 struct alignas(64) LaneForces {
     double aerodynamic[3][kBatchLanes];
     double wing_force[kWingCount][3][kBatchLanes];
-    double angles[2][3][kBatchLanes];  // per pair: stroke plane, flap, feather
+    double angles[2][3][kBatchLanes];  // per pair, its left wing's: stroke plane, flap, feather
     double sin_alpha[kWingCount][kBatchLanes];
     double thrust[kWingCount][kBatchLanes];
     double induced[kWingCount][kBatchLanes];
@@ -156,8 +158,8 @@ void unpack_lane(const LaneForces& lanes, int lane, ForceEvaluation& out);
 void keep_angular_velocity(const LaneStates& states, LaneForces& forces);
 // The dynamic attitude's part of a lane (after pack_lane), and of its
 // force evaluation (after unpack_lane).
-void pack_rigid_lane(LaneStates& lanes, int lane, const DragonflyState& state);
-void unpack_rigid_lane(const LaneForces& lanes, int lane, ForceEvaluation& out);
+void pack_dynamic_lane(LaneStates& lanes, int lane, const DragonflyState& state);
+void unpack_dynamic_lane(const LaneForces& lanes, int lane, ForceEvaluation& out);
 // What advance() reads of a decision taken before (World::decide()).
 void pack_lane_forces(LaneForces& lanes, int lane, const ForceEvaluation& forces);
 // advance()'s result into the lane's state.

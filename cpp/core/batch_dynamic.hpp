@@ -78,6 +78,11 @@ void batch_dynamic_forces(const LaneModels& m, const LaneStates& st, LaneForces&
             put(&out.wing_angles[w][0][l], pose[w].stroke_plane);
             put(&out.wing_angles[w][1][l], pose[w].flap);
             put(&out.wing_angles[w][2][l], pose[w].feather);
+            if (left) {  // (what unpack_lane reads; unpack_dynamic_lane replaces it with each wing's)
+                put(&out.angles[p][0][l], pose[w].stroke_plane);
+                put(&out.angles[p][1][l], pose[w].flap);
+                put(&out.angles[p][2][l], pose[w].feather);
+            }
         }
 
         // The inertia with the wings' mass points where they are now, their

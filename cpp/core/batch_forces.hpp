@@ -1,7 +1,8 @@
 // evaluate_forces() of the kinematic attitude, over lanes
 // (batch.hpp): the induced flows (eq. 5, wake.cpp), the four plate forces
-// (eq. 1 to 3 and 7, aerodynamics.cpp) and their sum, in the operations
-// and order of dragonfly.cpp's wing_forces<false>. Each lane has its own
+// (eq. 1 to 3 and 7, aerodynamics.cpp), their sum and (for the dynamic
+// attitude, batch_dynamic.hpp) their moment, in the operations and order of
+// dragonfly.cpp's wing_forces<kMoments>. Each lane has its own
 // force fits: a fit is evaluated when some lane uses it and selected per
 // lane; the tables (the swept angle over the blend, dickinson1999) are
 // gathered lane by lane.

@@ -43,7 +43,7 @@ void over_the_beat(const DragonflyModel& model, const DragonflyState& state, con
         for (int l = 0; l < kBatchLanes; ++l) {
             probe.drive.beat_phase = state.drive.beat_phase + kTwoPi * (first + l) / kSamples;
             pack_lane(in, l, probe);
-            pack_rigid_lane(in, l, probe);
+            pack_dynamic_lane(in, l, probe);
         }
         kernel(lanes, in, out, wind, 0.0);
         for (int l = 0; l < kBatchLanes; ++l)

@@ -170,7 +170,7 @@ struct World::Impl {
     // lanes together every step, each dragonfly's advance() (the rigid body,
     // and the inner loop, which sets the wings' asymmetries for the next
     // step) and decisions alone, as a dragonfly stepped alone takes them.
-    void step_rigid_batch(const Unit& u, long from, long to, bool decided, StepObserver* observer);
+    void step_dynamic_batch(const Unit& u, long from, long to, bool decided, StepObserver* observer);
 
     // Steps [from, to) of one unit (the block of step()): each dragonfly
     // decides and advances until it leaves the envelope, then steps no

@@ -16,7 +16,7 @@ void World::Impl::evaluate_unit(const Unit& u, long k, LaneStates& in, LaneForce
     for (int l = 0; l < kBatchLanes; ++l) {
         const DragonflyState& state = flies[u.index[l < u.count ? l : 0]].state;
         pack_lane(in, l, state);
-        if (u.dynamic) pack_rigid_lane(in, l, state);
+        if (u.dynamic) pack_dynamic_lane(in, l, state);
     }
     const WindField* air = wind.still() ? nullptr : &wind;
     if (u.dynamic) return kernels.dynamic_forces(*u.models, in, out, air, k * dt);
@@ -27,7 +27,7 @@ void World::Impl::evaluate_unit(const Unit& u, long k, LaneStates& in, LaneForce
 void World::Impl::take_forces(const Unit& u, int l, const LaneForces& out, long k, StepObserver* observer) {
     Dragonfly& d = flies[u.index[l]];
     unpack_lane(out, l, d.eval);
-    if (u.dynamic) unpack_rigid_lane(out, l, d.eval);
+    if (u.dynamic) unpack_dynamic_lane(out, l, d.eval);
     if (observer) observer->observe(u.index[l], k, d.state, d.eval, mode(u.index[l]));
 }
 
@@ -39,7 +39,7 @@ void World::Impl::decide(const Unit& u, long k, StepObserver* observer) {
     for (int l = 0; l < u.count; ++l) take_forces(u, l, out, k, observer);
 }
 
-void World::Impl::step_rigid_batch(const Unit& u, long from, long to, bool decided, StepObserver* observer) {
+void World::Impl::step_dynamic_batch(const Unit& u, long from, long to, bool decided, StepObserver* observer) {
     bool active[kBatchLanes] = {};
     int flying = u.count;
     for (int l = 0; l < u.count; ++l) active[l] = true;
@@ -80,7 +80,7 @@ void World::Impl::step_unit(const Unit& u, long from, long to, bool decided, Ste
             }
         }
     } else if (u.dynamic) {
-        step_rigid_batch(u, from, to, decided, observer);
+        step_dynamic_batch(u, from, to, decided, observer);
     } else {
         step_batch(u, from, to, decided, observer);
     }

@@ -3,7 +3,7 @@
 // instruction set this processor runs against it on random rigid-body
 // states (each wing its own asymmetry and rate, an angular momentum, held
 // and free bodies), a beat's mean through it, and whole dynamic worlds
-// (their starts' and pitch retrims' probes batched too) with the batch off
+// (their beat-long probes batched too) with the batch off
 // and on, on 1 and 2 threads.
 #include "batch_checks.hpp"
 #include "trim.hpp"
@@ -16,7 +16,7 @@ namespace {
 // random_state() with what the dynamic attitude adds: each wing's own
 // asymmetry within a few times the inner loop's limits, and their rates;
 // an angular momentum of the order of a 10 rad/s kick.
-DragonflyState random_rigid_state(std::mt19937_64& rng, const DragonflyModel& model, int round) {
+DragonflyState random_dynamic_state(std::mt19937_64& rng, const DragonflyModel& model, int round) {
     DragonflyState s = random_state(rng, model, round);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     for (int w = 0; w < kWingCount; ++w) {
@@ -40,15 +40,16 @@ TEST(BatchDynamic, TheKernelGivesEachLaneTheScalarBits) {
         fill_lane_model(lanes, l, models.back());
     }
     std::mt19937_64 rng(13);
-    int held = 0, free = 0;
+    int held = 0, gripping = 0, free = 0;
     for (int round = 0; round < 400; ++round) {
         DragonflyState states[kBatchLanes];
         LaneStates in;
         for (int l = 0; l < kBatchLanes; ++l) {
-            states[l] = random_rigid_state(rng, models[l], round + l);
+            states[l] = random_dynamic_state(rng, models[l], round + l);
             pack_lane(in, l, states[l]);
-            pack_rigid_lane(in, l, states[l]);
+            pack_dynamic_lane(in, l, states[l]);
             (in.held[l] != 0.0 ? held : free) += 1;
+            if (states[l].controls && states[l].controls->grip) ++gripping;
         }
         const WindField* wind = round % 5 == 0 ? nullptr : &air[round % 4];
         const double time = 0.01 * round;
@@ -59,14 +60,15 @@ TEST(BatchDynamic, TheKernelGivesEachLaneTheScalarBits) {
                 ForceEvaluation scalar, batched;
                 evaluate_forces(models[l], states[l], scalar, wind, time);
                 unpack_lane(out, l, batched);
-                unpack_rigid_lane(out, l, batched);
+                unpack_dynamic_lane(out, l, batched);
                 expect_same(scalar, batched, std::string(batch_arch_name(arch)) + " round " +
                                                  std::to_string(round) + " lane " + std::to_string(l));
             }
         }
         if (HasFailure()) break;  // one round's report is enough
     }
-    EXPECT_GT(held, 100);  // both branches of the angular velocity were checked
+    EXPECT_GT(held, 100);  // both branches of the angular velocity were checked,
+    EXPECT_GT(gripping, 50);  // held by the grip too, not only tethered
     EXPECT_GT(free, 1000);
 }
 
@@ -77,7 +79,7 @@ TEST(BatchDynamic, ABeatMeanThroughTheKernelIsTheScalarOne) {
     std::mt19937_64 rng(21);
     for (int round = 0; round < 24; ++round) {
         DragonflyModel model = lane_model(round % kBatchLanes, AttitudeModel::Dynamic);
-        const DragonflyState state = random_rigid_state(rng, model, round);
+        const DragonflyState state = random_dynamic_state(rng, model, round);
         const BeatMean alone = beat_mean(model, state);
         for (BatchArch arch : archs_here()) {
             const BatchKernels kernels = batch_kernels(arch);
@@ -105,8 +107,9 @@ TEST(BatchDynamic, ARightWingNotTheLeftsMirrorStepsAlone) {
 namespace {
 
 // Eleven dynamic dragonflies (a batch of eight and one of three) of all
-// three species: on routes (hover, waypoints), open loop, one tethered,
-// one perching (gripping on the perch: the held body).
+// three species: on routes (hover, waypoints), open loop, one tethered (a
+// held body), one flying to a perch (it does not land this soon: the grip
+// is the kernel test's and the dynamic golden scene's, test_batch.py).
 Scene dynamic_scene() {
     Scene s;
     s.duration = 0.15;

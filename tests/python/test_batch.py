@@ -105,7 +105,7 @@ def test_dynamic_batched_and_alone_record_the_same_bits(simd):
             assert_same_bits(alone, arrays(scene, threads), f"dynamic, {width}, {threads} threads")
 
 
-@pytest.mark.parametrize("name", ["six_crossing", "shared_routes", "perches"])
+@pytest.mark.parametrize("name", ["six_crossing", "shared_routes", "perches", "dynamic"])
 def test_golden_scenes_hold_with_the_batch_off(simd, name):
     with open(os.path.join(GOLDEN, name + ".json"), encoding="utf-8") as f:
         golden = json.load(f)
