@@ -38,7 +38,7 @@ void over_the_beat(const DragonflyModel& model, const DragonflyState& state, con
     LaneModels lanes;
     for (int l = 0; l < kBatchLanes; ++l) fill_lane_model(lanes, l, model);
     LaneStates in;
-    LaneForces out{};
+    LaneForces out;
     for (int first = 0; first < kSamples; first += kBatchLanes) {
         for (int l = 0; l < kBatchLanes; ++l) {
             probe.drive.beat_phase = state.drive.beat_phase + kTwoPi * (first + l) / kSamples;

@@ -34,7 +34,7 @@ void World::Impl::take_forces(const Unit& u, int l, const LaneForces& out, long 
 void World::Impl::decide(const Unit& u, long k, StepObserver* observer) {
     for (int l = 0; l < u.count; ++l) steer(u.index[l], k);
     LaneStates in;
-    LaneForces out{};  // (the dynamic kernel leaves the kinematic angles)
+    LaneForces out;
     evaluate_unit(u, k, in, out);
     for (int l = 0; l < u.count; ++l) take_forces(u, l, out, k, observer);
 }
@@ -44,7 +44,7 @@ void World::Impl::step_dynamic_batch(const Unit& u, long from, long to, bool dec
     int flying = u.count;
     for (int l = 0; l < u.count; ++l) active[l] = true;
     LaneStates in;
-    LaneForces out{};
+    LaneForces out;
     for (long k = from; k < to && flying > 0; ++k) {
         if (k > from || !decided) {
             for (int l = 0; l < u.count; ++l)

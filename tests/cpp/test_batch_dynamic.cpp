@@ -5,6 +5,8 @@
 // and free bodies), a beat's mean through it, and whole dynamic worlds
 // (their beat-long probes batched too) with the batch off
 // and on, on 1 and 2 threads.
+#include <algorithm>
+
 #include "batch_checks.hpp"
 #include "trim.hpp"
 
@@ -54,7 +56,9 @@ TEST(BatchDynamic, TheKernelGivesEachLaneTheScalarBits) {
         const WindField* wind = round % 5 == 0 ? nullptr : &air[round % 4];
         const double time = 0.01 * round;
         for (BatchArch arch : archs_here()) {
-            LaneForces out{};
+            // (A field the kernel left unwritten would unpack as this.)
+            LaneForces out;
+            std::fill_n(reinterpret_cast<double*>(&out), sizeof out / sizeof(double), 1234.5);
             batch_kernels(arch).dynamic_forces(lanes, in, out, wind, time);
             for (int l = 0; l < kBatchLanes; ++l) {
                 ForceEvaluation scalar, batched;
