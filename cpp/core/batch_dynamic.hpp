@@ -63,9 +63,9 @@ void batch_dynamic_forces(const LaneModels& m, const LaneStates& st, LaneForces&
     constexpr std::size_t W = Lane<T>::width, L = kBatchLanes;
     const DickinsonCubics table = dickinson_cubics();
     for (std::size_t l = 0; l < L; l += W) {
-        const M3<T> to_world = mat3_cast(load<T>(&st.attitude[0][l]), load<T>(&st.attitude[1][l]),
-                                         load<T>(&st.attitude[2][l]), load<T>(&st.attitude[3][l]));
-        const V3<T> velocity = transpose_times(to_world, load3<T>(&st.velocity[0][l], L));
+        const BodyFrameL<T> frame = body_frame<T>(st, l);
+        const M3<T>& to_world = frame.to_world;
+        const V3<T>& velocity = frame.velocity;
         const DriveL<T> drive = load_drive<T>(st, l);
         PoseL<T> pose[kWingCount];
         for (int w = 0; w < kWingCount; ++w) {

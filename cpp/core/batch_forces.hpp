@@ -243,15 +243,30 @@ void wing_forces(const LaneModels& m, const LaneStates& st, const M3<T>& to_worl
     }
 }
 
+// A lane group's body frame turned to the world, and its velocity in the
+// body frame (both kernels' start: dragonfly.cpp's to_world, velocity).
+template <class T>
+struct BodyFrameL {
+    M3<T> to_world;
+    V3<T> velocity;
+};
+
+template <class T>
+BodyFrameL<T> body_frame(const LaneStates& st, std::size_t l) {
+    const M3<T> to_world = mat3_cast(load<T>(&st.attitude[0][l]), load<T>(&st.attitude[1][l]),
+                                     load<T>(&st.attitude[2][l]), load<T>(&st.attitude[3][l]));
+    return {to_world, transpose_times(to_world, load3<T>(&st.velocity[0][l], kBatchLanes))};
+}
+
 // The kernel: every lane group of the batch.
 template <class T>
 void batch_forces(const LaneModels& m, const LaneStates& st, LaneForces& out, const WindField* wind, double time) {
     constexpr std::size_t W = Lane<T>::width, L = kBatchLanes;
     const DickinsonCubics table = dickinson_cubics();
     for (std::size_t l = 0; l < L; l += W) {
-        const M3<T> to_world = mat3_cast(load<T>(&st.attitude[0][l]), load<T>(&st.attitude[1][l]),
-                                         load<T>(&st.attitude[2][l]), load<T>(&st.attitude[3][l]));
-        const V3<T> velocity = transpose_times(to_world, load3<T>(&st.velocity[0][l], L));
+        const BodyFrameL<T> frame = body_frame<T>(st, l);
+        const M3<T>& to_world = frame.to_world;
+        const V3<T>& velocity = frame.velocity;
         const V3<T> omega = load3<T>(&st.angular_velocity[0][l], L);
         const DriveL<T> drive = load_drive<T>(st, l);
         PoseL<T> pose[kWingCount];

@@ -80,15 +80,20 @@ WINDY = {"velocity": [0.4, 0.2, 0.0], "gust_intensity": 0.3, "gust_length": 1.0,
          "sources": [{"position": [2.0, 0.0, 1.0], "velocity": [0.0, -0.8, 0.0], "radius": 1.0}]}
 
 
-@pytest.mark.parametrize("air", ["still", "windy"])
-def test_batched_and_alone_record_the_same_bits(simd, air):
-    scene = mixed_scene() if air == "still" else dict(mixed_scene(), wind=WINDY)
+def assert_every_width_records_as_alone(simd, scene, where):
+    """The scene's arrays with the batch off against every width, on 1 and 2 threads."""
     simd("off")
     alone = arrays(scene, 1)
     for width in WIDTHS:
         for threads in (1, 2):
             simd(width)
-            assert_same_bits(alone, arrays(scene, threads), f"{width}, {threads} threads")
+            assert_same_bits(alone, arrays(scene, threads), f"{where}{width}, {threads} threads")
+
+
+@pytest.mark.parametrize("air", ["still", "windy"])
+def test_batched_and_alone_record_the_same_bits(simd, air):
+    scene = mixed_scene() if air == "still" else dict(mixed_scene(), wind=WINDY)
+    assert_every_width_records_as_alone(simd, scene, "")
 
 
 def test_dynamic_batched_and_alone_record_the_same_bits(simd):
@@ -97,12 +102,7 @@ def test_dynamic_batched_and_alone_record_the_same_bits(simd):
         d["params"]["attitude_model"] = "dynamic"
     simd("scalar")
     assert dc.World(dc.parse_scene(scene), threads=1).simd == "scalar"  # batched, not alone
-    simd("off")
-    alone = arrays(scene, 1)
-    for width in WIDTHS:
-        for threads in (1, 2):
-            simd(width)
-            assert_same_bits(alone, arrays(scene, threads), f"dynamic, {width}, {threads} threads")
+    assert_every_width_records_as_alone(simd, scene, "dynamic, ")
 
 
 @pytest.mark.parametrize("name", ["six_crossing", "shared_routes", "perches", "dynamic"])
