@@ -168,8 +168,9 @@ double trim_attitude(const DragonflyModel& model, DragonflyState& state, bool fo
     return worst;
 }
 
-double held_pitch_moment(const DragonflyModel& model, const DragonflyState& state, double flap) {
+double held_pitch_moment(const DragonflyModel& model, const DragonflyState& state, double flap, const Vec3& air) {
     DragonflyState probe = state;
+    probe.body.velocity -= air;  // (in still air: the same velocity, bit for bit)
     probe.body.angular_velocity = Vec3(0.0);  // the damping is the inner loop's (attitude_control.cpp)
     set_asymmetry(probe, 0.0, flap, 0.0);
     return beat_mean(model, probe).moment.y;
@@ -179,10 +180,8 @@ void retrim_pitch(const DragonflyModel& model, DragonflyState& state, const Vec3
     const double limit = radians(model.params.pitch_flap_limit_deg);
     const double step = radians(2.0);
     const double f0 = state.pitch_trim;
-    DragonflyState in_air = state;  // (in still air: the same velocity, bit for bit)
-    in_air.body.velocity -= air;
-    const double m0 = held_pitch_moment(model, in_air, f0) - state.held_pitch_moment;
-    const double slope = (held_pitch_moment(model, in_air, f0 + step) - state.held_pitch_moment - m0) / step;
+    const double m0 = held_pitch_moment(model, state, f0, air) - state.held_pitch_moment;
+    const double slope = (held_pitch_moment(model, state, f0 + step, air) - state.held_pitch_moment - m0) / step;
     // Only a slope of the sign the start measured steers the right way.
     AttitudeAuthority& a = state.authority;
     if (!(slope * a.moment[1][1] > 0.0)) return;

@@ -22,8 +22,11 @@ namespace dragonfly {
 double trim_attitude(const DragonflyModel& model, DragonflyState& state, bool force_trim, double dt);
 
 // The beat-mean pitching moment (body y, N m) of the dragonfly held at its
-// state, not turning, its wings symmetric with mean flapping shift `flap`.
-double held_pitch_moment(const DragonflyModel& model, const DragonflyState& state, double flap);
+// state, not turning, its wings symmetric with mean flapping shift `flap`,
+// in `air` (world frame, m/s, taken as uniform): moving through still air at
+// the state's velocity less the air's.
+double held_pitch_moment(const DragonflyModel& model, const DragonflyState& state, double flap,
+                         const Vec3& air = Vec3(0.0));
 
 // The pitch trim kept up with the flight (the inner loop's feed-forward,
 // attitude_control.hpp): one Newton step per beat on the mean flapping shift

@@ -45,13 +45,12 @@ void StartCache::start(const DragonflyModel& model, DragonflyState& state, bool 
         // The attitude's trim and probes fly in still air: moving through it
         // at the velocity less the start's air (uniform, as the trim above
         // takes it), which the velocity gets back after.
-        const Vec3 air = wind ? wind->mean() : Vec3(0.0);
-        if (wind) state.body.velocity -= air;
+        if (wind) state.body.velocity -= wind->mean();
         trim_attitude(model, state, trimmed, model.dt);
         found.authority = measure_authority(model, state);
         found.angular_momentum = glm::transpose(glm::mat3_cast(state.body.attitude)) * state.angular_momentum;
         found.held_pitch_moment = held_pitch_moment(model, state, state.pitch_trim);
-        if (wind) state.body.velocity += air;
+        if (wind) state.body.velocity += wind->mean();
     }
     found.velocity = state.body.velocity;
     found.drive = state.drive;
