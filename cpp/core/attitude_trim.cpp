@@ -132,6 +132,9 @@ double trim_attitude(const DragonflyModel& model, DragonflyState& state, bool fo
     place(state, x);
     residual(state, r);
     const double steps[3] = {radians(1.0), radians(0.5), 0.01};
+    // The unknowns stay where place() can put them: a Newton step past a
+    // bound would otherwise run away (unclamped, unseen by the residual).
+    const double lower[3] = {-limit, lo, 0.05}, upper[3] = {limit, hi, 4.0};
     for (int it = 0; it < 8; ++it) {
         double worst = 0.0;
         for (int i = 0; i < n; ++i) worst = std::max(worst, std::fabs(r[i]));
@@ -140,12 +143,14 @@ double trim_attitude(const DragonflyModel& model, DragonflyState& state, bool fo
         double J[3][3] = {};
         for (int j = 0; j < n; ++j) {
             double y[3] = {x[0], x[1], x[2]};
-            y[j] += steps[j];
+            // (inward from an upper bound, where a step out would change nothing)
+            const double step = x[j] + steps[j] > upper[j] ? -steps[j] : steps[j];
+            y[j] += step;
             DragonflyState probe = state;
             place(probe, y);
             double ry[3];
             residual(probe, ry);
-            for (int i = 0; i < n; ++i) J[i][j] = (ry[i] - r[i]) / steps[j];
+            for (int i = 0; i < n; ++i) J[i][j] = (ry[i] - r[i]) / step;
         }
         double dx[3] = {0.0, 0.0, 0.0};
         if (n == 1) {
@@ -159,7 +164,7 @@ double trim_attitude(const DragonflyModel& model, DragonflyState& state, bool fo
             const Vec3 d = glm::inverse(A) * Vec3(-r[0], -r[1], -r[2]);
             dx[0] = d.x, dx[1] = d.y, dx[2] = d.z;
         }
-        for (int i = 0; i < n; ++i) x[i] += dx[i];
+        for (int i = 0; i < n; ++i) x[i] = clamp(x[i] + dx[i], lower[i], upper[i]);
         place(state, x);
         residual(state, r);
     }
