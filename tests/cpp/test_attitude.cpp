@@ -293,8 +293,9 @@ TEST(TrimWithMoments, FastCruisePitchHoldsOpenLoopFor20Beats) {
     // At 1.3 m/s and more the trim's Newton once stepped past the coning's
     // limit on its first step (from no coning), its unknown ran away
     // unclamped, and the start came out at the 110 deg stroke plane bound:
-    // the body pitched 74 deg within 20 beats. The held pitching moment
-    // crosses zero at about 37 deg of coning at 1.4 m/s (docs/model.md).
+    // the body pitched 74 deg within 20 beats. Now it trims at 39.4 deg of
+    // coning (docs/model.md); held at the kinematic trim's drive, the
+    // pitching moment crosses zero near 37 deg, within the limit too.
     const PitchRecord r = open_loop(true, 1.4, 20);
     std::printf("cruise 1.4 m/s, open loop: pitch drift %.2f deg over 20 beats\n", largest_drift(r));
     EXPECT_LT(largest_drift(r), 5.0);
