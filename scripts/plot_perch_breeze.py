@@ -19,26 +19,17 @@ import numpy as np  # noqa: E402
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "tests", "python"))
 
+import courses  # noqa: E402
 import dragonfly_core as dc  # noqa: E402
 
 BREEZES = [("still air", None), ("from behind", [0.3, 0, 0]), ("from ahead", [-0.3, 0, 0]),
            ("from the right", [0, 0.3, 0]), ("from the left", [0, -0.3, 0])]
 
 
-def flight(wind):
-    route = [{"kind": "perch", "position": [1.0, 0.0, 0.5], "style": "prone", "duration": 1.0},
-             {"kind": "waypoint", "position": [2.0, 0.0, 1.0]}]
-    s = {"version": 1, "seed": 0, "duration": 9.0, "fps": 100.0,
-         "dragonflies": [{"name": "d", "position": [0, 0, 1], "route": route}]}
-    if wind:
-        s["wind"] = {"velocity": wind}
-    return dc.simulate(s)
-
-
 def main(out):
     fig, (height, heading) = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
     for label, wind in BREEZES:
-        r = flight(wind)
+        r = dc.simulate(courses.prone_perch_in_breeze(wind, duration=9.0))
         t, p, q = r["time"], r["position"][0], r["quaternion"][0]
         w, x, y, z = q.T
         h = np.degrees(np.unwrap(np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))))

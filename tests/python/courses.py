@@ -1,6 +1,7 @@
 """The test courses of the steering and behaviour, as scene dicts: shared by
-tests/python/test_steering.py and scripts/plot_courses.py (docs/figures),
-so that the figures show exactly what the tests check."""
+the tests (test_steering.py, test_wind.py) and the scripts that plot them
+(scripts/plot_courses.py, plot_perch_breeze.py: docs/figures), so that the
+figures show exactly what the tests check."""
 
 import numpy as np
 
@@ -170,3 +171,18 @@ def separations(position):
     """The distance between every pair of dragonflies at every sample: (pairs, samples)."""
     n = position.shape[0]
     return np.array([np.linalg.norm(position[i] - position[j], axis=1) for i in range(n) for j in range(i + 1, n)])
+
+
+# A prone perch at (1, 0, 0.5) m, approached along +x and left for a point
+# beyond, in a steady wind (None: still air): test_wind.py's breeze from
+# every side and scripts/plot_perch_breeze.py.
+BREEZE_PERCH = (1.0, 0.0, 0.5)
+
+
+def prone_perch_in_breeze(wind_velocity, duration=12.0, fps=100.0):
+    route = [{"kind": "perch", "position": list(BREEZE_PERCH), "style": "prone", "duration": 1.0},
+             {"kind": "waypoint", "position": [2.0, 0.0, 1.0]}]
+    s = scene([{"name": "d", "position": [0, 0, 1], "route": route}], duration, fps)
+    if wind_velocity is not None:
+        s["wind"] = {"velocity": list(wind_velocity)}
+    return s

@@ -7,6 +7,7 @@ import math
 import numpy as np
 import pytest
 
+import courses
 import dragonfly_core as dc
 
 # Each flight with both attitude models (conftest.py): the dynamic one's
@@ -246,10 +247,8 @@ def test_a_curve_is_flown_in_a_breeze_lap_after_lap():
     assert item["points_reached"] == 24 and len(item["laps"]) >= 2 and not item["skipped"]
 
 
-def _perched_at(wind):
-    route = [{"kind": "perch", "position": [1.0, 0.0, 0.5], "style": "prone", "duration": 1.0},
-             {"kind": "waypoint", "position": [2.0, 0.0, 1.0]}]
-    r = dc.simulate(_scene([{"name": "d", "position": [0, 0, 1], "route": route}], 12.0, fps=100.0, wind=wind))
+def _perched_at(wind_velocity):
+    r = dc.simulate(courses.prone_perch_in_breeze(wind_velocity))
     perch = r.report["dragonflies"][0]["route"][0]
     if perch.get("perched_at") is None:
         return None, None
@@ -265,7 +264,7 @@ def test_a_prone_perch_is_landed_on_in_a_breeze_from_any_side(wind, attitude_mod
     # breeze behind it, it landed some 11 s after one in still air. It now
     # comes down facing into the air it feels.
     still, _ = _perched_at(None)
-    landed, facing = _perched_at({"velocity": wind})
+    landed, facing = _perched_at(wind)
     assert landed is not None, "never landed"
     # measured: kinematic within 0.17 s of still air's 4.52 s (11.3 s late
     # from behind before), dynamic 1.0 to 3.4 s later than its 4.62 s (it
